@@ -116,6 +116,9 @@ pub struct CheckReport {
     pub certified: bool,
     /// One line per failed check.
     pub failures: Vec<String>,
+    /// Findings that do not decide certification (e.g. whether a bound
+    /// uncertainty lies in its declared set, see [`crate::bound_check`]).
+    pub notes: Vec<String>,
     pub tolerances: CheckTolerances,
 }
 
@@ -402,6 +405,7 @@ pub fn check(
         dual,
         infeasibility,
         failures,
+        notes: Vec::new(),
         tolerances: *tol,
     }
 }

@@ -240,6 +240,15 @@ pub fn run_check(path: &Path, inputs: &Inputs) -> i32 {
         Ok(b) => b,
         Err(c) => return c,
     };
+    let (data, uncertain) = crate::bound_check::split_uncertain(&f, &b.data);
+    if !uncertain.is_empty() {
+        let names: Vec<&str> = uncertain.keys().map(String::as_str).collect();
+        println!(
+            "  bound uncertainty {}: not used by the solve; `lmi solve` checks the `for all` constraints at it",
+            names.join(", ")
+        );
+    }
+    let b = Bindings { data, ..b };
     match bind(e, &b) {
         Ok(p) => {
             println!(
@@ -281,6 +290,9 @@ pub fn run_solve(
         Ok(b) => b,
         Err(c) => return c,
     };
+    // A bound uncertainty (`--data R=...`) is for the check only.
+    let (data, uncertain) = crate::bound_check::split_uncertain(&f, &b.data);
+    let b = Bindings { data, ..b };
     let t0 = Instant::now();
     // The check re-evaluates the user's own constraints when the spec can be
     // bound without the passes; otherwise the canonical ones (reduced, when
@@ -296,13 +308,18 @@ pub fn run_solve(
             }
         };
     let bind_seconds = t0.elapsed().as_secs_f64();
-    let out = match solve_checked(&source, &canonical, settings, tol, retry) {
+    let mut out = match solve_checked(&source, &canonical, settings, tol, retry) {
         Ok(o) => o,
         Err(e) => {
             eprintln!("error: {e}");
             return EXIT_BAD_INPUT;
         }
     };
+    if let Err(e) = crate::bound_check::run(&f, &b, &uncertain, &source, &reductions, &mut out, tol)
+    {
+        eprintln!("{e}");
+        return EXIT_BAD_INPUT;
+    }
     let extra = [("parse", f.seconds), ("bind", bind_seconds)];
     if json {
         println!("{}", report::to_json(&source, &out, &extra));

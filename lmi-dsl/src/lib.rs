@@ -24,6 +24,7 @@
 // No unwrap/expect on paths that depend on user input (tests may use them).
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
 
+pub mod bound_check;
 pub mod check;
 pub mod cli_frontend;
 pub mod compile;

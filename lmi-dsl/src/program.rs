@@ -102,6 +102,7 @@ impl Program {
         options: &SolveOptions,
     ) -> Result<Solved, ProgramError> {
         let t0 = Instant::now();
+        let (data, uncertain) = crate::bound_check::split_uncertain(&self.front, &data);
         let b = Bindings {
             data,
             params,
@@ -110,7 +111,7 @@ impl Program {
         let (source, canonical, reductions) =
             bind_for_solve(&self.front, &b, options.reduce).map_err(ProgramError::Bind)?;
         let bind_seconds = t0.elapsed().as_secs_f64();
-        let outcome = solve_checked(
+        let mut outcome = solve_checked(
             &source,
             &canonical,
             &options.solver,
@@ -118,6 +119,16 @@ impl Program {
             options.retry,
         )
         .map_err(|e| ProgramError::Solve(e.to_string()))?;
+        crate::bound_check::run(
+            &self.front,
+            &b,
+            &uncertain,
+            &source,
+            &reductions,
+            &mut outcome,
+            &options.tolerances,
+        )
+        .map_err(ProgramError::Bind)?;
         Ok(Solved {
             problem: source,
             outcome,

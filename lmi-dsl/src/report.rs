@@ -85,6 +85,7 @@ pub fn to_json(problem: &Problem, out: &Outcome, extra_timings: &[(&str, f64)]) 
         serde_json::to_value(&out.report.infeasibility).unwrap_or(Value::Null),
     );
     root.insert("failures".into(), json!(out.report.failures));
+    root.insert("notes".into(), json!(out.report.notes));
     // Coefficient range per constraint (see `scaling`); `badly_scaled` lists
     // those with a ratio above `scaling::BADLY_SCALED`.
     let scaling = crate::scaling::constraint_scaling(problem);
@@ -203,6 +204,9 @@ pub fn summary(problem: &Problem, out: &Outcome, extra_timings: &[(&str, f64)]) 
     }
     for f in &out.report.failures {
         s.push_str(&format!("failed: {f}\n"));
+    }
+    for n in &out.report.notes {
+        s.push_str(&format!("note: {n}\n"));
     }
     for c in crate::scaling::badly_scaled(problem, crate::scaling::BADLY_SCALED) {
         s.push_str(&format!(

@@ -108,6 +108,35 @@ impl Elaborated {
         format!("{}:{l}:{c}", self.file.name)
     }
 
+    /// The value of each free dim (such as `T`) fixed by the shapes of the
+    /// bound data, by name.
+    pub fn free_dim_values(
+        &self,
+        inputs: &Bindings,
+    ) -> Result<BTreeMap<String, usize>, Vec<BindError>> {
+        let mut b = Binder {
+            spec: self,
+            free: vec![None; self.free_dims.len()],
+            data: vec![None; self.data.len()],
+            params: self.params.iter().map(|p| p.value).collect(),
+            fixed_by: vec![None; self.free_dims.len()],
+            problem: ir::Problem::new(),
+        };
+        let mut errs = b.inputs(inputs);
+        if errs.is_empty() {
+            errs.extend(b.free_dims());
+        }
+        if !errs.is_empty() {
+            return Err(errs);
+        }
+        Ok(self
+            .free_names()
+            .into_iter()
+            .zip(&b.free)
+            .map(|(n, v)| (n, v.map_or(0, |v| v.max(0) as usize)))
+            .collect())
+    }
+
     /// Binds data and params and lowers the spec to an [`ir::Problem`].
     /// Reports every binding error found.
     pub fn bind(&self, inputs: &Bindings) -> Result<ir::Problem, Vec<BindError>> {

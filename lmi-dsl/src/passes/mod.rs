@@ -18,11 +18,16 @@
 //! points at the user's line. Each pass is idempotent and does nothing to a
 //! spec without its source form; `lmi expand` prints the result.
 //!
+//! [`instantiate`] is not in the chain either: it makes a bound uncertainty
+//! data, for the check of the user's `for all` constraint at that matrix
+//! ([`crate::bound_check`]).
+//!
 //! [`reduce`] is different: it needs the data, so `program::bind_for_solve`
 //! runs it at bind time on the canonical spec (a `T x n` variable seen only
 //! through data shrinks to `rank x n`).
 
 pub mod algebra;
+pub mod instantiate;
 pub mod margin;
 pub mod reduce;
 pub mod schur;
