@@ -50,8 +50,12 @@ pub enum Command {
     Report(crate::studies::ReportArgs),
     /// The main job on built-in defaults: `der report --out out/demo`.
     Demo(crate::studies::ReportArgs),
-    /// Three-bus microgrid scenario (Section 4.5): trajectory CSV and summary.
+    /// Three-bus microgrid scenario (Section 4.5): report.md with figures,
+    /// trajectory CSV and summary; K designed from data unless --k is given.
     Microgrid(crate::microgrid::command::MicrogridArgs),
+    /// Online re-design when the grid changes: fixed K vs K re-designed from
+    /// a fresh data window (report.md with table and figures).
+    Adapt(crate::adapt::AdaptArgs),
 }
 
 /// `der inspect`.
@@ -378,6 +382,7 @@ pub fn run(cli: &Cli) -> Result<Outcome, CliError> {
         Command::Validate(a) => crate::report::cli_args::validate(cli, a),
         Command::Compare(a) => crate::report::cli_args::compare(cli, a),
         Command::Microgrid(a) => crate::microgrid::command::run_command(cli, a),
+        Command::Adapt(a) => run_adapt(cli, a),
         Command::Design(a) => run_design(cli, a),
         Command::Report(a) => run_report(cli, a, None),
         Command::Demo(a) => run_report(cli, a, Some("out/demo")),
@@ -661,5 +666,35 @@ fn run_report(
     Ok(Outcome {
         stdout: r.text,
         exit_code: 0,
+    })
+}
+
+fn run_adapt(cli: &Cli, a: &crate::adapt::AdaptArgs) -> Result<Outcome, CliError> {
+    let cfg = load_config(&cli.config)?;
+    let settings = crate::adapt::AdaptSettings {
+        t_change: a.t_change,
+        delay: a.delay,
+        ..Default::default()
+    };
+    let changes = if a.changes.is_empty() {
+        crate::adapt::default_changes()
+    } else {
+        a.changes.clone()
+    };
+    let mut w = crate::report::ReportWriter::new(&a.out, "Online re-design when the grid changes")
+        .map_err(|e| arg_err("--out", e.to_string()))?;
+    let (mut text, runs) =
+        crate::adapt::run_and_write(&cfg, &changes, &settings, &mut w).map_err(|e| match e {
+            crate::adapt::AdaptError::Settings(m) => arg_err("der adapt", m),
+            other => CliError::Report(other.to_string()),
+        })?;
+    let (path, _) = w.finish().map_err(|e| CliError::Report(e.to_string()))?;
+    text.push_str(&format!("report: {}\n", path.display()));
+    // A diverging fixed-K run is a finding of the study; exit code 2 says the
+    // run with the re-design diverged.
+    let diverged = runs.iter().any(|r| r.reports[1].diverged());
+    Ok(Outcome {
+        stdout: text,
+        exit_code: if diverged { 2 } else { 0 },
     })
 }

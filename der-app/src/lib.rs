@@ -19,6 +19,7 @@
 // Index loops over small state vectors read like the equations they implement.
 #![allow(clippy::needless_range_loop)]
 
+pub mod adapt;
 pub mod cli;
 pub mod config;
 pub mod control;

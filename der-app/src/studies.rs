@@ -229,17 +229,24 @@ pub struct ReportSettings {
     pub bandwidths: Vec<f64>,
 }
 
+/// The decay-rate and gain-limit variant of program (20) the demo, the
+/// microgrid's default gain and the online re-design use
+/// (`specs/der_program20_limited.lmi`, alpha = 50 1/s, ||K|| <= 1000 in SI).
+pub fn limited_design_options() -> DesignOptions {
+    DesignOptions {
+        program: crate::design::ProgramChoice::Limited {
+            alpha: 50.0,
+            kmax: 1000.0,
+        },
+        ..DesignOptions::default()
+    }
+}
+
 impl Default for ReportSettings {
     fn default() -> Self {
         ReportSettings {
             design: DesignOptions::default(),
-            limited: DesignOptions {
-                program: crate::design::ProgramChoice::Limited {
-                    alpha: 50.0,
-                    kmax: 1000.0,
-                },
-                ..DesignOptions::default()
-            },
+            limited: limited_design_options(),
             noise: NoiseStudy::default(),
             bandwidths: crate::validate::standard_bandwidths(),
         }

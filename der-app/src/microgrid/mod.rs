@@ -22,6 +22,7 @@
 pub mod command;
 pub mod network;
 pub mod params;
+pub mod study;
 
 use crate::config::{Config, SetPoint};
 use crate::equilibrium;
@@ -85,9 +86,12 @@ pub struct SegmentTracking {
     pub mean: [f64; 2],
     /// Mean error reference - measured (W, VAR).
     pub error: [f64; 2],
-    /// Time after the segment start until |P - P*| and |Q - Q*| stay within
-    /// 5 % of the step size (or of 5 % of |S*| for the first segment), if reached (s).
+    /// Time after the segment start until the 10 ms trailing means of P and Q
+    /// stay within 5 % of the step size (or of 5 % of |S*| for the first
+    /// segment) of the segment's final mean, if reached (s).
     pub settling: Option<f64>,
+    /// RMS of reference - measured over the whole segment (W, VAR).
+    pub rms_error: [f64; 2],
 }
 
 /// The result of a microgrid run.
@@ -105,6 +109,9 @@ pub struct MicrogridRun {
     pub overmodulated_periods: usize,
     /// Wall-clock time of the simulation loop (s).
     pub wall_time: f64,
+    /// CPU time of the simulating thread over the loop (s), where the OS
+    /// reports it (Linux: `/proc/thread-self/schedstat`).
+    pub cpu_time: Option<f64>,
     /// Simulated time (s).
     pub simulated_time: f64,
     /// RK4 steps taken.
@@ -112,10 +119,26 @@ pub struct MicrogridRun {
 }
 
 impl MicrogridRun {
-    /// Real-time factor: wall time / simulated time (< 1: faster than real time).
+    /// Real-time factor on one core: CPU time of the simulating thread /
+    /// simulated time (< 1: faster than real time); wall time where the CPU
+    /// time is not available.
     pub fn real_time_factor(&self) -> f64 {
+        self.cpu_time.unwrap_or(self.wall_time) / self.simulated_time.max(f64::MIN_POSITIVE)
+    }
+
+    /// Wall time / simulated time (includes waiting for a shared core).
+    pub fn wall_real_time_factor(&self) -> f64 {
         self.wall_time / self.simulated_time.max(f64::MIN_POSITIVE)
     }
+}
+
+/// CPU time of the calling thread (s): the first field of
+/// `/proc/thread-self/schedstat` (nanoseconds on the CPU). None where the
+/// file does not exist (not Linux).
+pub fn thread_cpu_time() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
 }
 
 fn set_point_for(config: &Config, t: f64, pq: [f64; 2]) -> Result<SetPoint, SimError> {
@@ -178,6 +201,7 @@ pub fn run<C: Controller + ?Sized>(
     let (mut saturated, mut overmod, mut steps) = (0, 0, 0usize);
     let mut status = SimStatus::Completed;
     let start = Instant::now();
+    let cpu_start = thread_cpu_time();
     let mut last = None;
     for k in 0..=n_periods {
         let t = k as f64 * t_c;
@@ -233,6 +257,10 @@ pub fn run<C: Controller + ?Sized>(
         }
     }
     let wall_time = start.elapsed().as_secs_f64();
+    let cpu_time = match (cpu_start, thread_cpu_time()) {
+        (Some(a), Some(b)) if b >= a => Some(b - a),
+        _ => None,
+    };
     let simulated_time = records.last().map_or(0.0, |r| r.t);
     let tracking = tracking(mp, &records);
     Ok(MicrogridRun {
@@ -242,6 +270,7 @@ pub fn run<C: Controller + ?Sized>(
         saturated_periods: saturated,
         overmodulated_periods: overmod,
         wall_time,
+        cpu_time,
         simulated_time,
         rk4_steps: steps,
     })
@@ -281,6 +310,9 @@ fn record(
     }
 }
 
+/// Length of the trailing mean the settling test looks at (s).
+pub const SETTLING_SMOOTHING: f64 = 0.01;
+
 /// Tracking figures per reference segment.
 fn tracking(mp: &MicrogridParams, records: &[MicrogridRecord]) -> Vec<SegmentTracking> {
     let mut bounds = vec![0.0];
@@ -315,16 +347,38 @@ fn tracking(mp: &MicrogridParams, records: &[MicrogridRecord]) -> Vec<SegmentTra
             None => 0.05 * reference[0].hypot(reference[1]),
         };
         // Settling relative to the segment's final mean (the reached value),
-        // so a steady offset does not hide the dynamics.
+        // so a steady offset does not hide the dynamics; on a trailing mean
+        // over SETTLING_SMOOTHING, so the PWM ripple of the period means does
+        // not count as not settled.
         let in_seg: Vec<&MicrogridRecord> =
             records.iter().filter(|r| r.t > a && r.t <= b).collect();
-        let last_out = in_seg.iter().rposition(|r| {
-            (r.der_power[0] - mean[0]).abs() > band || (r.der_power[1] - mean[1]).abs() > band
-        });
+        let smoothed: Vec<[f64; 2]> = (0..in_seg.len())
+            .map(|i| {
+                let from = in_seg[..=i]
+                    .iter()
+                    .rposition(|r| r.t <= in_seg[i].t - SETTLING_SMOOTHING)
+                    .map_or(0, |j| j + 1);
+                let w = &in_seg[from..=i];
+                let n = w.len() as f64;
+                [0, 1].map(|c| w.iter().map(|r| r.der_power[c]).sum::<f64>() / n)
+            })
+            .collect();
+        let last_out = smoothed
+            .iter()
+            .rposition(|p| (p[0] - mean[0]).abs() > band || (p[1] - mean[1]).abs() > band);
         let settling = match last_out {
             None => Some(0.0),
             Some(i) if i + 1 < in_seg.len() => Some(in_seg[i + 1].t - a),
             Some(_) => None,
+        };
+        let ns = in_seg.len().max(1) as f64;
+        let rms = |c: usize| {
+            (in_seg
+                .iter()
+                .map(|r| (r.der_ref[c] - r.der_power[c]).powi(2))
+                .sum::<f64>()
+                / ns)
+                .sqrt()
         };
         out.push(SegmentTracking {
             span: [a, b],
@@ -332,6 +386,7 @@ fn tracking(mp: &MicrogridParams, records: &[MicrogridRecord]) -> Vec<SegmentTra
             mean,
             error: [reference[0] - mean[0], reference[1] - mean[1]],
             settling,
+            rms_error: [rms(0), rms(1)],
         });
         prev_ref = Some(reference);
     }
@@ -397,16 +452,25 @@ pub fn summary(config: &Config, run: &MicrogridRun, controller: &str) -> String 
     ));
     s.push_str(&format!("status: {}\n", run.status));
     s.push_str(&format!(
-        "simulated {:.3} s in {:.3} s wall ({} RK4 steps): real-time factor {:.3} (one core{})\n",
+        "simulated {:.3} s in {} CPU, {:.3} s wall ({} RK4 steps): real-time factor {:.3} \
+         ({} on one core{}; wall {:.3})\n",
         run.simulated_time,
+        run.cpu_time
+            .map_or("n/a".to_string(), |c| format!("{c:.3} s")),
         run.wall_time,
         run.rk4_steps,
         run.real_time_factor(),
+        if run.cpu_time.is_some() {
+            "CPU time"
+        } else {
+            "wall time"
+        },
         if cfg!(debug_assertions) {
             ", debug build"
         } else {
             ""
-        }
+        },
+        run.wall_real_time_factor()
     ));
     s.push_str(&format!(
         "saturated periods {}, over-modulated periods {}\n",
@@ -415,7 +479,7 @@ pub fn summary(config: &Config, run: &MicrogridRun, controller: &str) -> String 
     for t in &run.tracking {
         s.push_str(&format!(
             "[{:.2}, {:.2}] s: P* = {:.0} W, Q* = {:.0} VAR; mean of last part P = {:.1} W, Q = {:.1} VAR; \
-             error {:.1} W, {:.1} VAR; settling {}\n",
+             error {:.1} W, {:.1} VAR; RMS error {:.1} W, {:.1} VAR; settling {}\n",
             t.span[0],
             t.span[1],
             t.reference[0],
@@ -424,6 +488,8 @@ pub fn summary(config: &Config, run: &MicrogridRun, controller: &str) -> String 
             t.mean[1],
             t.error[0],
             t.error[1],
+            t.rms_error[0],
+            t.rms_error[1],
             t.settling
                 .map_or("not reached".to_string(), |v| format!("{v:.3} s")),
         ));

@@ -199,3 +199,118 @@ pub fn pq_comparison_figure(runs: &[&PqReport], title: &str) -> Figure {
         ],
     }
 }
+
+/// The DER in the microgrid (paper Fig. 12): P and Q against their
+/// references, and the output currents (with the outer loops' current
+/// references where logged).
+pub fn microgrid_pq_figure(
+    run: &crate::microgrid::MicrogridRun,
+    pq_log: &[crate::control::PqSample],
+    title: &str,
+) -> Figure {
+    let recs = &run.records;
+    let series =
+        |label: &str, color: usize, f: &dyn Fn(&crate::microgrid::MicrogridRecord) -> f64| {
+            Series::solid(label, color, recs.iter().map(|r| (r.t, f(r))).collect())
+        };
+    let reference = |label: &str, f: &dyn Fn(&crate::microgrid::MicrogridRecord) -> f64| {
+        Series::dashed(
+            label,
+            REFERENCE_COLOR,
+            recs.iter().map(|r| (r.t, f(r))).collect(),
+        )
+    };
+    let mut currents = vec![
+        series("i_od", 0, &|r| r.i_o[0]),
+        series("i_oq", 1, &|r| r.i_o[1]),
+    ];
+    if !pq_log.is_empty() {
+        currents.push(Series::dashed(
+            "i_od ref (outer loop)",
+            REFERENCE_COLOR,
+            pq_log.iter().map(|s| (s.t, s.i_ref[0])).collect(),
+        ));
+        currents.push(Series::dashed(
+            "i_oq ref (outer loop)",
+            3,
+            pq_log.iter().map(|s| (s.t, s.i_ref[1])).collect(),
+        ));
+    } else if recs.iter().any(|r| r.i_ref[0].is_finite()) {
+        currents.push(reference("i_od ref", &|r| r.i_ref[0]));
+        currents.push(Series::dashed(
+            "i_oq ref",
+            3,
+            recs.iter().map(|r| (r.t, r.i_ref[1])).collect(),
+        ));
+    }
+    Figure {
+        title: title.to_string(),
+        x_label: "t [s]".into(),
+        panels: vec![
+            Panel {
+                y_label: "P [W]".into(),
+                series: vec![
+                    series("P (DER)", 0, &|r| r.der_power[0]),
+                    reference("P ref", &|r| r.der_ref[0]),
+                ],
+            },
+            Panel {
+                y_label: "Q [VAR]".into(),
+                series: vec![
+                    series("Q (DER)", 1, &|r| r.der_power[1]),
+                    reference("Q ref", &|r| r.der_ref[1]),
+                ],
+            },
+            Panel {
+                y_label: "current [A]".into(),
+                series: currents,
+            },
+        ],
+    }
+}
+
+/// The network of the microgrid run: bus voltages (pu) and the active
+/// powers of the wind farm, the battery and the main grid (MW).
+pub fn microgrid_network_figure(run: &crate::microgrid::MicrogridRun, title: &str) -> Figure {
+    let recs = &run.records;
+    let volt = |k: usize| {
+        Series::solid(
+            &format!("bus {}", k + 1),
+            curve_color(k),
+            recs.iter().map(|r| (r.t, r.v_pu[k])).collect(),
+        )
+    };
+    let mw = |label: &str, color: usize, f: &dyn Fn(&crate::microgrid::MicrogridRecord) -> f64| {
+        Series::solid(
+            label,
+            color,
+            recs.iter().map(|r| (r.t, f(r) * 1e-6)).collect(),
+        )
+    };
+    Figure {
+        title: title.to_string(),
+        x_label: "t [s]".into(),
+        panels: vec![
+            Panel {
+                y_label: "|v| [pu]".into(),
+                series: (0..3).map(volt).collect(),
+            },
+            Panel {
+                y_label: "P [MW]".into(),
+                series: vec![
+                    mw("wind farm", 2, &|r| r.wind[0]),
+                    mw("battery", 4, &|r| r.battery[0]),
+                    mw("main grid (into bus 3)", 3, &|r| r.grid[0]),
+                ],
+            },
+            Panel {
+                y_label: "Q [MVAR]".into(),
+                series: vec![
+                    mw("wind farm", 2, &|r| r.wind[1]),
+                    mw("battery", 4, &|r| r.battery[1]),
+                    mw("main grid (into bus 3)", 3, &|r| r.grid[1]),
+                ],
+            },
+        ],
+    }
+}

@@ -1,0 +1,318 @@
+//! The microgrid study of Section 4.5 as a unit: the DER's gain (designed
+//! from data at run time unless one is given), the run with the P/Q outer
+//! loops, and its report section (Fig. 12-style figures, tracking table,
+//! real-time factor).
+//!
+//! ```text
+//! Config --(setpoint := eq. (5) currents of (p0, q0))--> data experiment on the
+//!   DER's own plant (averaged filtered model of config.filter, config.plant)
+//!   --design (decay + gain limit, specs/der_program20_limited.lmi)--> K, verdict
+//! K --P/Q outer loops (control::pq) + microgrid::run--> MicrogridRun
+//!   --> figures (P, Q, currents; bus voltages, wind / battery / grid) + table
+//! ```
+//!
+//! The paper's program (20) as printed gives a K with a pole near -1e5 rad/s
+//! that over-modulates the switched bridge; the decay + gain-limit variant
+//! keeps ||K|| <= 1000 (SI), which is why it is the default here.
+
+use super::{run, summary, trajectory_csv, MicrogridRun, References};
+use crate::cli::{arg_err, CliError};
+use crate::config::{Config, SetPoint};
+use crate::control::pq::{PqController, PqSample, PqSettings, PqStep};
+use crate::data::experiment::{run_experiment, DesignData};
+use crate::design::{describe, design, DesignOutcome};
+use crate::equilibrium;
+use crate::plant::LumpedModel;
+use crate::report::figures::{microgrid_network_figure, microgrid_pq_figure};
+use crate::report::{ReportError, ReportWriter, Table};
+use crate::sim::{Gain, PlantKind, StateFeedback};
+
+/// Where the DER's gain came from.
+#[derive(Debug, Clone)]
+pub enum GainSource {
+    /// Given by the user (`--k` / `--gain`).
+    Given,
+    /// Designed from data at run time (the default).
+    Designed(Box<DesignOutcome>),
+}
+
+/// Settings of a microgrid study beyond the config.
+#[derive(Debug, Clone, Default)]
+pub struct StudySettings {
+    /// A gain that overrides the data-driven default.
+    pub k: Option<Gain>,
+    /// No P/Q outer loops: references -> eq. (5) -> current set-points.
+    pub no_pq: bool,
+    /// Inner bandwidth the outer loops are tuned against (rad/s) [default:
+    /// slowest |Re lambda| of the lumped A + B K].
+    pub inner_bandwidth: Option<f64>,
+}
+
+/// A finished study.
+#[derive(Debug, Clone)]
+pub struct MicrogridStudy {
+    /// The configuration run.
+    pub config: Config,
+    /// The DER's gain.
+    pub k: Gain,
+    /// Its origin (with the design's verdict when designed).
+    pub source: GainSource,
+    /// Controller description.
+    pub controller: String,
+    /// The run.
+    pub run: MicrogridRun,
+    /// The outer loops' log (current references), when they ran.
+    pub pq_log: Vec<PqSample>,
+}
+
+/// The plant the default gain's data are collected on: the averaged dq model
+/// of the DER's own filter (config.filter) behind the config's grid.
+pub const DEFAULT_GAIN_PLANT: PlantKind = PlantKind::Filtered;
+
+/// Design the default gain: a data experiment (config.experiment) on the
+/// DER's plant at the microgrid's initial operating point (p0, q0), then the
+/// decay + gain-limit program.
+pub fn design_default_gain(cfg: &Config) -> Result<(DesignOutcome, DesignData), CliError> {
+    let mp = &cfg.microgrid;
+    let eq = equilibrium::from_power(&cfg.plant, mp.p0, mp.q0)?;
+    let mut c = cfg.clone();
+    c.setpoint = SetPoint {
+        i_d: eq.xe[0],
+        i_q: eq.xe[1],
+    };
+    let out = run_experiment(&c, DEFAULT_GAIN_PLANT)?;
+    let data = DesignData::from_data_set(&out.data, &c.plant);
+    let o = design(&data, &crate::studies::limited_design_options())?;
+    Ok((o, data))
+}
+
+/// Run the study: the gain (given or designed), the outer loops, the run.
+pub fn run_study(cfg: &Config, settings: &StudySettings) -> Result<MicrogridStudy, CliError> {
+    cfg.validate()?;
+    let (k, source) = match settings.k {
+        Some(k) => (k, GainSource::Given),
+        None => {
+            let (o, _) = design_default_gain(cfg)?;
+            let Some(k) = o.k else {
+                return Err(CliError::Report(format!(
+                    "the data-driven design of the DER's default gain gave no K ({}); give one with --k",
+                    o.verdict()
+                )));
+            };
+            (k, GainSource::Designed(Box::new(o)))
+        }
+    };
+    let mp = cfg.microgrid.clone();
+    let eq = equilibrium::from_power(&cfg.plant, mp.p0, mp.q0)?;
+    let inner = StateFeedback {
+        nominal: cfg.plant,
+        target: eq,
+        gain: Some(k),
+    };
+    if settings.no_pq {
+        let mut ctl = inner;
+        return Ok(MicrogridStudy {
+            config: cfg.clone(),
+            k,
+            source,
+            controller: "state feedback K, references through eq. (5)".into(),
+            run: run(cfg, &mut ctl, References::PowerToCurrents)?,
+            pq_log: Vec::new(),
+        });
+    }
+    let wi = match settings.inner_bandwidth {
+        Some(w) if w.is_finite() && w > 0.0 => w,
+        Some(w) => return Err(arg_err("--inner-bandwidth", format!("{w}: must be > 0"))),
+        None => {
+            let (am, bm) = LumpedModel::new(cfg.plant).linearize(&eq.xe, &eq.ue);
+            let ev = crate::validate::closed_loop_eigenvalues(&am, &bm, &k);
+            let slowest = ev.iter().map(|e| -e.0).fold(f64::INFINITY, f64::min);
+            if !(slowest.is_finite() && slowest > 0.0) {
+                return Err(arg_err(
+                    "--k",
+                    format!(
+                        "A + B K is not stable at the initial equilibrium (eigenvalues {ev:?}); \
+                         give --inner-bandwidth or --no-pq"
+                    ),
+                ));
+            }
+            slowest
+        }
+    };
+    let mut pq = PqSettings::ten_times_slower(wi, cfg.switched.period(), cfg);
+    // The switched model's PLL at the PCC already supplies delta.
+    pq.pll = None;
+    let steps = mp
+        .steps
+        .iter()
+        .map(|s| PqStep {
+            t: s.t,
+            p: Some(s.p),
+            q: Some(s.q),
+        })
+        .collect();
+    let log_every = crate::config::integer_ratio(
+        "microgrid.record_period",
+        mp.record_period,
+        cfg.switched.period(),
+    )?;
+    let mut ctl = PqController::new(inner, pq, mp.p0, mp.q0, steps, eq.ue, log_every)?;
+    let run = run(cfg, &mut ctl, References::OwnedByController)?;
+    Ok(MicrogridStudy {
+        config: cfg.clone(),
+        k,
+        source,
+        controller: format!(
+            "state feedback K in P/Q outer loops (wi = {wi:.1} rad/s, wo = {:.1} rad/s)",
+            pq.outer_bandwidth
+        ),
+        run,
+        pq_log: ctl.log,
+    })
+}
+
+/// K as text.
+pub fn gain_text(k: &Gain) -> String {
+    format!(
+        "K = [[{:.6e}, {:.6e}, {:.6e}], [{:.6e}, {:.6e}, {:.6e}]]",
+        k[0][0], k[0][1], k[0][2], k[1][0], k[1][1], k[1][2]
+    )
+}
+
+impl MicrogridStudy {
+    /// Which K ran, and what its design certified.
+    pub fn gain_description(&self) -> String {
+        match &self.source {
+            GainSource::Given => format!("{} (given with --k / --gain)\n", gain_text(&self.k)),
+            GainSource::Designed(o) => format!(
+                "{} designed at run time from a data experiment on the DER's plant ({:?} model, \
+                 operating point P = {} W, Q = {} VAR) with specs/der_program20_limited.lmi \
+                 (alpha 50, kmax 1000); LMI check {}, remainder bound {}; verdict: {}\n",
+                gain_text(&self.k),
+                DEFAULT_GAIN_PLANT,
+                self.config.microgrid.p0,
+                self.config.microgrid.q0,
+                if o.lmi_certified { "passed" } else { "FAILED" },
+                o.remainder.verdict,
+                o.verdict()
+            ),
+        }
+    }
+
+    /// The terminal summary (run, tracking, gain).
+    pub fn summary(&self) -> String {
+        let mut s = summary(&self.config, &self.run, &self.controller);
+        s.push_str(&self.gain_description());
+        s
+    }
+
+    /// The trajectory CSV.
+    pub fn trajectory_csv(&self) -> String {
+        trajectory_csv(
+            &self.config,
+            &self.run,
+            &format!("{}; {}", self.controller, gain_text(&self.k)),
+        )
+    }
+}
+
+/// Tracking after each reference step: settling (5 % band), steady error
+/// (mean over the segment's last 20 %, at most 0.2 s), RMS over the segment.
+pub fn tracking_table(run: &MicrogridRun) -> Table {
+    let mut t = Table::new(&[
+        "segment [s]",
+        "P* [W]",
+        "Q* [VAR]",
+        "settling 5 % [s]",
+        "steady error P [W]",
+        "steady error Q [VAR]",
+        "RMS error P [W]",
+        "RMS error Q [VAR]",
+    ]);
+    for s in &run.tracking {
+        t.row(vec![
+            format!("{:.2} - {:.2}", s.span[0], s.span[1]),
+            format!("{:.0}", s.reference[0]),
+            format!("{:.0}", s.reference[1]),
+            s.settling
+                .map_or("not reached".into(), |v| format!("{v:.3}")),
+            format!("{:.1}", s.error[0]),
+            format!("{:.1}", s.error[1]),
+            format!("{:.1}", s.rms_error[0]),
+            format!("{:.1}", s.rms_error[1]),
+        ]);
+    }
+    t
+}
+
+/// Append the study to a report: settings, gain and verdict, run status and
+/// real-time factor, tracking table, the two figures, the trajectory CSV.
+pub fn write_section(w: &mut ReportWriter, study: &MicrogridStudy) -> Result<(), ReportError> {
+    let cfg = &study.config;
+    let mp = &cfg.microgrid;
+    let r = &study.run;
+    w.paragraph(&format!(
+        "Three-bus microgrid (paper Section 4.5, Figs. 11-12): bus 1 the DER ({:?} {:?} bridge, \
+         f_sw = {} Hz, v_dc = {} V, behind an ideal transformer to {} kV), bus 2 an aggregated \
+         wind farm with a battery inverter (documented simplified models, `src/microgrid/network.rs`), \
+         bus 3 the main grid ({} MVA short-circuit power); {} lines; P {} -> {} W, Q {} -> {} VAR \
+         as scheduled in the config. Controller: {}.",
+        mp.converter,
+        cfg.switched.bridge,
+        cfg.switched.f_sw,
+        cfg.switched.v_dc,
+        mp.v_ll_rms / 1e3,
+        mp.grid_s_sc / 1e6,
+        mp.lines.len(),
+        mp.p0,
+        mp.steps.last().map_or(mp.p0, |s| s.p),
+        mp.q0,
+        mp.steps.last().map_or(mp.q0, |s| s.q),
+        study.controller
+    ));
+    w.paragraph(&study.gain_description());
+    if let GainSource::Designed(o) = &study.source {
+        w.code(&describe(o));
+    }
+    w.paragraph(&format!(
+        "Status: **{}**. Simulated {:.3} s in {} CPU time on one core ({:.3} s wall): \
+         real-time factor **{:.3}**{} (wall {:.3}). Over-modulated carrier periods: {}; \
+         saturated inputs: {}.",
+        r.status,
+        r.simulated_time,
+        r.cpu_time
+            .map_or("n/a".to_string(), |c| format!("{c:.3} s")),
+        r.wall_time,
+        r.real_time_factor(),
+        if cfg!(debug_assertions) {
+            " (debug build)"
+        } else {
+            ""
+        },
+        r.wall_real_time_factor(),
+        r.overmodulated_periods,
+        r.saturated_periods
+    ));
+    w.paragraph(
+        "Tracking of the DER's P and Q (at the filter capacitor) after each reference step: \
+         settling: the 10 ms trailing means of P and Q stay in a 5 % band of the step around the value reached, steady error = \
+         reference - mean over the segment's last 20 % (at most 0.2 s), RMS of reference - \
+         measured over the whole segment (including the step response).",
+    );
+    w.table(&tracking_table(r));
+    w.figure(
+        "microgrid_der",
+        &microgrid_pq_figure(
+            r,
+            &study.pq_log,
+            "Microgrid: DER P, Q and currents (Fig. 12)",
+        ),
+    )?;
+    w.figure(
+        "microgrid_network",
+        &microgrid_network_figure(r, "Microgrid: bus voltages and bus-2 / grid powers"),
+    )?;
+    w.attach("microgrid_trajectory.csv", &study.trajectory_csv())?;
+    w.paragraph("Trajectory: [microgrid_trajectory.csv](microgrid_trajectory.csv).");
+    Ok(())
+}
