@@ -24,7 +24,7 @@ use serde::Serialize;
 use crate::compile::svec::smat;
 use crate::compile::{dot, Cone, ConicProblem};
 use crate::ir::{ConstraintKind, Problem, Span};
-use crate::solve::SolveResult;
+use crate::solve::{SolveResult, SolveStatus};
 
 /// Tolerances of the check (all relative, see the module doc).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -104,6 +104,11 @@ pub struct InfeasibilityCheck {
     /// Worst normalised cone violation.
     pub cone_violation: f64,
     pub tolerance: f64,
+    /// Primal infeasibility: the certificate proves that no feasible `x`
+    /// has `||x||_inf` below `|b'z| / ||A'z||_1` (for feasible `x`,
+    /// `b'z = z'Ax + z's >= -||A'z||_1 ||x||_inf`). A small bound means a
+    /// weak certificate: the problem may be feasible with large unknowns.
+    pub no_feasible_point_below: Option<f64>,
     pub passed: bool,
 }
 
@@ -286,7 +291,14 @@ pub fn check_infeasibility(
     if res.status.is_primal_infeasible() {
         let z = &res.z;
         let t = -dot(&conic.b, z);
-        let residual = inf_norm(&conic.at_mul(z)) / t.abs();
+        let atz = conic.at_mul(z);
+        let residual = inf_norm(&atz) / t.abs();
+        let atz_1: f64 = atz.iter().map(|v| v.abs()).sum();
+        let bound = if atz_1 > 0.0 {
+            t.abs() / atz_1
+        } else {
+            f64::INFINITY
+        };
         let mut cone_violation: f64 = 0.0;
         for blk in &conic.layout.blocks {
             if let Cone::Zero(_) = blk.cone {
@@ -306,6 +318,7 @@ pub fn check_infeasibility(
             residual,
             cone_violation,
             tolerance: tol.infeasibility,
+            no_feasible_point_below: Some(bound),
             passed,
         })
     } else if res.status.is_dual_infeasible() {
@@ -327,6 +340,7 @@ pub fn check_infeasibility(
             residual: cone_violation,
             cone_violation,
             tolerance: tol.infeasibility,
+            no_feasible_point_below: None,
             passed,
         })
     } else {
@@ -393,6 +407,18 @@ pub fn check(
             failures.push(format!(
                 "{} certificate: value {:.3e}, residual {:.3e}, cone violation {:.3e} (tolerance {:.1e})",
                 ic.claim, ic.certificate_value, ic.residual, ic.cone_violation, ic.tolerance
+            ));
+        }
+        if matches!(
+            res.status,
+            SolveStatus::AlmostPrimalInfeasible | SolveStatus::AlmostDualInfeasible
+        ) {
+            failures.push(format!(
+                "solver status {}: the certificate holds only to reduced accuracy{}; infeasibility is not certified",
+                res.status,
+                ic.no_feasible_point_below.map_or(String::new(), |b| format!(
+                    " (it shows only that no feasible point has ||x||_inf < {b:.3e})"
+                ))
             ));
         }
         infeasibility = Some(ic);

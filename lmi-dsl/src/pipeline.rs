@@ -153,8 +153,10 @@ pub fn fallback_settings(first: &SolverSettings) -> Vec<SolverSettings> {
 
 /// Compiles `canonical`, solves it, checks the answer against `source` (the user's
 /// constraints; its unknowns must be a prefix of `canonical`'s), and on a failed
-/// check retries with [`fallback_settings`] (unless `retry` is false; no retry after
-/// the time limit is hit).
+/// check retries (unless `retry` is false; no retry after the time limit is hit):
+/// first the same settings on the problem equilibrated by
+/// [`crate::scaling::equilibrate`] (badly scaled data: the DER programs in
+/// units times 1e-6), then each of [`fallback_settings`].
 pub fn solve_checked(
     source: &Problem,
     canonical: &Problem,
@@ -168,20 +170,38 @@ pub fn solve_checked(
         compile: t0.elapsed().as_secs_f64(),
         ..Timings::default()
     };
-    let mut candidates = vec![settings.clone()];
+    // (settings, whether to solve the equilibrated problem): the first
+    // retry is the same settings on the problem of `scaling::equilibrate`.
+    let mut candidates = vec![(settings.clone(), false)];
     if retry {
-        candidates.extend(fallback_settings(settings));
+        if settings.equilibrate {
+            candidates.push((settings.clone(), true));
+        }
+        candidates.extend(fallback_settings(settings).into_iter().map(|s| (s, false)));
     }
     let mut attempts = Vec::new();
     let mut runs: Vec<(SolveResult, CheckReport)> = Vec::new();
-    for s in candidates {
-        let res = solve(&conic, &s);
+    let mut equilibrated = None;
+    for (s, prescale) in candidates {
+        let res = if prescale {
+            let (scaled, scaling) =
+                equilibrated.get_or_insert_with(|| crate::scaling::equilibrate(&conic));
+            let mut res = solve(scaled, &s);
+            scaling.unscale(&mut res);
+            res
+        } else {
+            solve(&conic, &s)
+        };
         timings.solve += res.solve_seconds;
         let t1 = Instant::now();
         let rep = check(source, &conic, &res, tol);
         timings.check += t1.elapsed().as_secs_f64();
         attempts.push(Attempt {
-            settings: s.describe(),
+            settings: if prescale {
+                format!("{} prescale=equilibrated", s.describe())
+            } else {
+                s.describe()
+            },
             status: res.status.to_string(),
             iterations: res.iterations,
             seconds: res.solve_seconds,

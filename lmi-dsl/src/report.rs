@@ -12,13 +12,14 @@ pub const EXIT_CERTIFIED: i32 = 0;
 pub const EXIT_BAD_INPUT: i32 = 2;
 /// The problem is infeasible (or unbounded).
 pub const EXIT_INFEASIBLE: i32 = 3;
-/// The solver claims a solution but the a-posteriori check failed.
+/// The solver claims a solution (or infeasibility) but the a-posteriori check failed.
 pub const EXIT_NOT_CERTIFIED: i32 = 4;
 /// Any other solver failure (iteration / time limit, numerical error).
 pub const EXIT_SOLVER_FAILURE: i32 = 5;
 
-/// Exit code of an outcome: 0 solved and certified, 3 infeasible or unbounded,
-/// 4 solved but not certified, 5 other solver failure.
+/// Exit code of an outcome: 0 solved and certified, 3 infeasible or unbounded
+/// (certificate checked), 4 a solution or certificate that failed the check
+/// (including `almost_infeasible`), 5 other solver failure.
 pub fn exit_code(out: &Outcome) -> i32 {
     let st = out.status();
     if st.has_solution() {
@@ -28,7 +29,11 @@ pub fn exit_code(out: &Outcome) -> i32 {
             EXIT_NOT_CERTIFIED
         }
     } else if st.is_primal_infeasible() || st.is_dual_infeasible() {
-        EXIT_INFEASIBLE
+        if out.report.certified {
+            EXIT_INFEASIBLE
+        } else {
+            EXIT_NOT_CERTIFIED
+        }
     } else {
         EXIT_SOLVER_FAILURE
     }
@@ -194,11 +199,15 @@ pub fn summary(problem: &Problem, out: &Outcome, extra_timings: &[(&str, f64)]) 
     }
     if let Some(ic) = &out.report.infeasibility {
         s.push_str(&format!(
-            "certificate of {}: value {:.3e}, residual {:.2e}, cone violation {:.2e}: {}\n",
+            "certificate of {}: value {:.3e}, residual {:.2e}, cone violation {:.2e}{}: {}\n",
             ic.claim,
             ic.certificate_value,
             ic.residual,
             ic.cone_violation,
+            ic.no_feasible_point_below
+                .map_or(String::new(), |b| format!(
+                    ", no feasible point with ||x||_inf < {b:.2e}"
+                )),
             if ic.passed { "ok" } else { "FAIL" }
         ));
     }

@@ -152,8 +152,8 @@ fn hinf_norm_first_order() {
     assert!((inv[(0, 0)] * pval - 1.0).abs() < 1e-9);
 }
 
-/// A check that cannot pass (gap tolerance below rounding) is retried with every
-/// fallback setting, reported, and the result is "solved but not certified" (exit 4).
+/// A check that cannot pass (gap tolerance below rounding) is retried on the
+/// equilibrated problem and with every fallback setting, reported, and the result is "solved but not certified" (exit 4).
 #[test]
 fn failed_check_is_retried_and_reported() {
     let a = mat(&[&[1.0, 0.3], &[0.3, -2.0]]);
@@ -175,13 +175,15 @@ fn failed_check_is_retried_and_reported() {
     };
     let settings = SolverSettings::default();
     let out = solve_checked(&p, &p, &settings, &tol, true).unwrap();
-    let expected_attempts = 1 + lmi_dsl::pipeline::fallback_settings(&settings).len();
+    // first attempt, the same on the equilibrated problem, then the fallbacks
+    let expected_attempts = 2 + lmi_dsl::pipeline::fallback_settings(&settings).len();
     assert_eq!(out.attempts.len(), expected_attempts);
     assert!(out
         .attempts
         .iter()
         .all(|a| !a.certified && a.failures.iter().any(|f| f.contains("duality gap"))));
-    assert!(out.attempts[1].settings.contains("chordal=false"));
+    assert!(out.attempts[1].settings.contains("prescale=equilibrated"));
+    assert!(out.attempts[2].settings.contains("chordal=false"));
     assert!(!out.report.certified);
     assert_eq!(
         lmi_dsl::report::exit_code(&out),

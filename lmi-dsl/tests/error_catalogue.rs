@@ -352,3 +352,34 @@ fn badly_scaled_constraints_are_reported() {
         Some(0)
     );
 }
+
+#[test]
+fn almost_infeasible_is_not_certified() {
+    // The certificate of a truly infeasible program, relabelled as clarabel's
+    // reduced-accuracy status: the check reports it and refuses to certify.
+    let mut s = solve(
+        "var x : scalar\nsubject to\n  x .>= 1\n  x .<= 0\n",
+        &SolveOptions::default(),
+    );
+    s.outcome.result.status = lmi_dsl::solve::SolveStatus::AlmostPrimalInfeasible;
+    s.outcome.report = lmi_dsl::check::check(
+        &s.problem,
+        &s.outcome.conic,
+        &s.outcome.result,
+        &lmi_dsl::check::CheckTolerances::default(),
+    );
+    assert!(!s.certified());
+    let inf = s.outcome.report.infeasibility.as_ref().expect("checked");
+    assert!(
+        inf.no_feasible_point_below.is_some_and(|b| b > 0.0),
+        "{inf:?}"
+    );
+    assert!(
+        s.failures()
+            .iter()
+            .any(|f| f.contains("almost_infeasible") && f.contains("not certified")),
+        "{:?}",
+        s.failures()
+    );
+    assert_eq!(exit_code(&s.outcome), lmi_dsl::report::EXIT_NOT_CERTIFIED);
+}

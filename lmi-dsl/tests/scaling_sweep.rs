@@ -1,0 +1,161 @@
+//! The paper's program (20) solves the same whether the data are in SI, in
+//! per-unit, or multiplied by 1e-6 or 1e6 (issue 8): same status, certified,
+//! and the same gain K once mapped back to SI.
+//!
+//! Scalings of the data (x' = Tx x, u' = Tu u, X1' = Tx X1):
+//! - uniform s in {1e-6, 1e6}: Tx = s I, Tu = s I, dr' = s dr; the program is
+//!   then exactly equivalent (Y' = Y / s), and K' = K;
+//! - per-unit: Tx = diag(1/I_b, 1/I_b, 1), Tu = diag(1/V_b, 1/w_b),
+//!   dr' = dr / I_b, K_SI = Tu^-1 K' Tx. The margin omega I is not scaled
+//!   with the states, so this program differs slightly from the SI one.
+//!
+//! A feasibility problem has many solutions and the solver's answer moves
+//! with the scaling, so K itself is not compared; each K must be certified
+//! and stabilise the true plant (the remainder is inside the bound). Before
+//! the equilibration step of `scaling::equilibrate`, the 1e-6 case ended
+//! `almost_infeasible`.
+
+use faer::Mat;
+use lmi_dsl::program::{Program, SolveOptions, Solved};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::collections::BTreeMap;
+
+fn spec() -> String {
+    let path = format!("{}/../specs/der_program20.lmi", env!("CARGO_MANIFEST_DIR"));
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// The DER plant's linearisation (NOTES.md eq. 13) at the paper's equilibrium.
+fn der_a_b() -> (Mat<f64>, Mat<f64>) {
+    let (l, r, vg, wg) = (2.62e-3, 3.5, 380.0, 377.0);
+    let (xe1, xe2) = (15.0, 10.0);
+    let xe3 = f64::asin(-(r / vg) * xe2 - (l / vg) * xe1 * wg);
+    let a = Mat::from_fn(3, 3, |i, j| match (i, j) {
+        (0, 0) | (1, 1) => -r / l,
+        (0, 1) => wg,
+        (1, 0) => -wg,
+        (0, 2) => vg / l * xe3.sin(),
+        (1, 2) => -vg / l * xe3.cos(),
+        _ => 0.0,
+    });
+    let b = Mat::from_fn(3, 2, |i, j| match (i, j) {
+        (0, 0) => 1.0 / l,
+        (0, 1) => xe2,
+        (1, 1) => -xe1,
+        (2, 1) => -1.0,
+        _ => 0.0,
+    });
+    (a, b)
+}
+
+/// SI data with a remainder of size `rem` in the current rows.
+fn data_si(t: usize, rem: f64, seed: u64) -> BTreeMap<String, Mat<f64>> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let (a, b) = der_a_b();
+    let x0 = Mat::from_fn(3, t, |i, _| rng.gen_range(-1.0..1.0) * [2.0, 2.0, 0.02][i]);
+    let u0 = Mat::from_fn(2, t, |i, _| rng.gen_range(-1.0..1.0) * [10.0, 5.0][i]);
+    let d = Mat::from_fn(3, t, |i, _| {
+        if i < 2 {
+            rng.gen_range(-rem..=rem)
+        } else {
+            0.0
+        }
+    });
+    let x1 = &a * &x0 + &b * &u0 + d;
+    BTreeMap::from([("X1".into(), x1), ("X0".into(), x0), ("U0".into(), u0)])
+}
+
+fn diag(v: &[f64]) -> Mat<f64> {
+    Mat::from_fn(v.len(), v.len(), |i, j| if i == j { v[i] } else { 0.0 })
+}
+
+fn scaled(
+    d: &BTreeMap<String, Mat<f64>>,
+    tx: &Mat<f64>,
+    tu: &Mat<f64>,
+) -> BTreeMap<String, Mat<f64>> {
+    BTreeMap::from([
+        ("X1".into(), tx * &d["X1"]),
+        ("X0".into(), tx * &d["X0"]),
+        ("U0".into(), tu * &d["U0"]),
+    ])
+}
+
+fn solve(d: BTreeMap<String, Mat<f64>>, dr: f64) -> Solved {
+    let p = Program::from_text("der_program20.lmi", &spec(), 1e-6).expect("spec");
+    p.solve(
+        d,
+        BTreeMap::from([("dr".into(), dr)]),
+        &SolveOptions::default(),
+    )
+    .expect("solve")
+}
+
+fn max_real_eigenvalue(m: &Mat<f64>) -> f64 {
+    m.eigenvalues()
+        .map(|e| e.iter().map(|z| z.re).fold(f64::MIN, f64::max))
+        .unwrap_or(f64::NAN)
+}
+
+/// The remainder D has entries up to 0.1 over 40 samples, so its norm
+/// (<= 0.1 sqrt(2 * 40) = 0.9) is inside the assumed bound dr = 1: every
+/// certified K must then make the true A + BK Hurwitz, in every unit system.
+#[test]
+fn program20_solves_the_same_in_si_per_unit_and_scaled_units() {
+    for seed in 1..=4 {
+        sweep(seed);
+    }
+}
+
+fn sweep(seed: u64) {
+    let (a, b) = der_a_b();
+    let dr = 1.0;
+    let base = data_si(40, 0.1, seed);
+    let si = solve(base.clone(), dr);
+    assert!(si.certified(), "SI (seed {seed}): {:?}", si.failures());
+    assert!(max_real_eigenvalue(&(&a + &b * si.output("K").unwrap().unwrap())) < 0.0);
+    let k_si = si.output("K").unwrap().unwrap();
+    let (i_b, v_b, w_b) = (10e3 / 380.0, 380.0, 377.0);
+    let cases: Vec<(&str, Mat<f64>, Mat<f64>, f64)> = vec![
+        ("x 1e-6", diag(&[1e-6; 3]), diag(&[1e-6; 2]), dr * 1e-6),
+        ("x 1e6", diag(&[1e6; 3]), diag(&[1e6; 2]), dr * 1e6),
+        (
+            "per-unit",
+            diag(&[1.0 / i_b, 1.0 / i_b, 1.0]),
+            diag(&[1.0 / v_b, 1.0 / w_b]),
+            dr / i_b,
+        ),
+    ];
+    for (name, tx, tu, dr_s) in cases {
+        let s = solve(scaled(&base, &tx, &tu), dr_s);
+        // `solved` or `almost_solved`: either way the check decides.
+        assert!(
+            s.status().has_solution(),
+            "{name} (seed {seed}): {}",
+            s.status()
+        );
+        assert!(s.certified(), "{name} (seed {seed}): {:?}", s.failures());
+        let k = s.output("K").unwrap().unwrap();
+        // K_SI = Tu^-1 K' Tx
+        let tu_inv = diag(
+            &(0..tu.nrows())
+                .map(|i| 1.0 / tu[(i, i)])
+                .collect::<Vec<_>>(),
+        );
+        let k_back = &tu_inv * &k * &tx;
+        let rel = (&k_back - &k_si).norm_max() / k_si.norm_max();
+        let closed = &a + &b * &k_back;
+        eprintln!(
+            "seed {seed}, {name}: {} in {} iterations, {} attempt(s), K rel. diff {rel:.2e}, max Re eig(A + BK) {:.3e}",
+            s.status(),
+            s.outcome.result.iterations,
+            s.outcome.attempts.len(),
+            max_real_eigenvalue(&closed)
+        );
+        assert!(
+            max_real_eigenvalue(&closed) < 0.0,
+            "{name} (seed {seed}): A + BK not Hurwitz"
+        );
+    }
+}
