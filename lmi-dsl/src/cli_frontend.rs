@@ -249,6 +249,10 @@ pub fn run_check(path: &Path, inputs: &Inputs) -> i32 {
         );
     }
     let b = Bindings { data, ..b };
+    if let Some(d) = crate::passes::margin::non_positive_override(&f.spec, &b.params) {
+        report_diags(&f.file, &[d]);
+        return EXIT_BAD_INPUT;
+    }
     match bind(e, &b) {
         Ok(p) => {
             println!(
@@ -301,9 +305,7 @@ pub fn run_solve(
         match crate::program::bind_for_solve(&f, &b, !inputs.no_reduce) {
             Ok(x) => x,
             Err(e) => {
-                for line in e.lines() {
-                    eprintln!("error: {line}");
-                }
+                eprintln!("{e}");
                 return EXIT_BAD_INPUT;
             }
         };

@@ -148,6 +148,11 @@ pub fn bind_for_solve(
     b: &Bindings,
     reduce: bool,
 ) -> Result<(Problem, Problem, Vec<Reduction>), String> {
+    if let Some(d) = crate::passes::margin::non_positive_override(&front.spec, &b.params) {
+        return Err(crate::diagnostics::render(&front.file, &[d], false)
+            .trim_end()
+            .to_string());
+    }
     // Every given name must be declared bound data, else the full binding
     // reports it (nothing the user gives is dropped unseen).
     let declared = |n: &String| {
@@ -186,7 +191,7 @@ pub fn bind_for_solve(
 pub fn bind_both(front: &Front, b: &Bindings) -> Result<(Problem, Problem), String> {
     let err = |errs: Vec<crate::elab::BindError>| {
         errs.iter()
-            .map(|e| e.to_string())
+            .map(|e| format!("error: {e}"))
             .collect::<Vec<_>>()
             .join("\n")
     };

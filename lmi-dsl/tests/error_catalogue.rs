@@ -123,6 +123,24 @@ fn strict_inequality_with_non_positive_margin() {
         Err(ProgramError::Spec(d)) => assert_has(&d, &["non-positive margin", "--eps"]),
         _ => panic!("a zero margin setting must be rejected"),
     }
+    // A parameter override of the margin is checked at bind time.
+    for (text, value) in [
+        ("var P : sym(2)\nsubject to\n  P > 0\n", 0.0),
+        (
+            "param eps = 1e-6\nvar P : sym(2)\nsubject to\n  P > 0\n",
+            -1.0,
+        ),
+    ] {
+        let p = program(text);
+        let params = std::collections::BTreeMap::from([("eps".to_string(), value)]);
+        match p.solve(Default::default(), params, &SolveOptions::default()) {
+            Err(ProgramError::Bind(d)) => {
+                assert_has(&d, &["non-positive margin", "--param eps=", "t.lmi:"])
+            }
+            Err(e) => panic!("wrong error: {e}"),
+            Ok(_) => panic!("--param eps={value} must be rejected"),
+        }
+    }
     // Non-strict relations need no margin.
     program("param eps = 0\nvar P : sym(2)\nsubject to\n  P >= 0\n");
 }

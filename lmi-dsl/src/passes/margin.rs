@@ -50,9 +50,10 @@ pub fn non_positive(spec: &Spec, settings: &PassSettings) -> Option<Diagnostic> 
     Some(d.with_note("write `<=` / `>=` for a non-strict inequality, or give eps > 0"))
 }
 
-/// Rewrites every `<` and `>`; adds `param eps` when needed.
-pub fn run(spec: &Spec, settings: &PassSettings) -> Spec {
-    let mut names = Names::of(spec);
+/// The name of the margin parameter of `spec` (the user's spec, before
+/// the passes): `eps` when declared (or free), a fresh name otherwise;
+/// `None` without strict inequalities.
+pub fn margin_param(spec: &Spec) -> Option<(String, bool)> {
     let strict = spec.items.iter().any(|i| match i {
         Item::SubjectTo(s) => s
             .constraints
@@ -61,16 +62,53 @@ pub fn run(spec: &Spec, settings: &PassSettings) -> Spec {
         _ => false,
     });
     if !strict {
-        return spec.clone();
+        return None;
     }
     let declared = spec
         .items
         .iter()
         .any(|i| matches!(i, Item::Param(p) if p.name.name == "eps"));
-    let eps = if declared {
-        "eps".to_string()
+    Some(if declared {
+        ("eps".to_string(), true)
     } else {
-        names.fresh("eps")
+        (Names::of(spec).fresh("eps"), false)
+    })
+}
+
+/// The error for `--param eps=VALUE` (the margin of the strict
+/// inequalities) with a value that is not positive, pointing at the first
+/// strict inequality of the user's `spec`.
+pub fn non_positive_override(
+    spec: &Spec,
+    params: &std::collections::BTreeMap<String, f64>,
+) -> Option<Diagnostic> {
+    let (name, _) = margin_param(spec)?;
+    let value = *params.get(&name)?;
+    if value.is_finite() && value > 0.0 {
+        return None;
+    }
+    let first = spec.items.iter().find_map(|i| match i {
+        Item::SubjectTo(s) => s
+            .constraints
+            .iter()
+            .find(|c| matches!(c.relation.op, RelOp::Lt | RelOp::Gt)),
+        _ => None,
+    })?;
+    Some(
+        Diagnostic::new(
+            format!("strict inequality with a non-positive margin: --param {name}={value}"),
+            first.relation.span,
+            format!("`<` and `>` mean `<= -{name} I` and `>= {name} I`, so {name} must be > 0"),
+        )
+        .with_note("write `<=` / `>=` for a non-strict inequality, or give a positive margin"),
+    )
+}
+
+/// Rewrites every `<` and `>`; adds `param eps` when needed.
+pub fn run(spec: &Spec, settings: &PassSettings) -> Spec {
+    let names = Names::of(spec);
+    let Some((eps, declared)) = margin_param(spec) else {
+        return spec.clone();
     };
     let mut out = spec.clone();
     for item in &mut out.items {
