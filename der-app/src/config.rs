@@ -455,7 +455,7 @@ impl Config {
 
     /// Read and validate a TOML file.
     pub fn from_file(path: &Path) -> Result<Self, ConfigError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io {
+        let text = crate::files::read_input(path).map_err(|source| ConfigError::Io {
             path: path.display().to_string(),
             source,
         })?;

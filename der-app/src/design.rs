@@ -224,7 +224,7 @@ pub fn design(data: &DesignData, options: &DesignOptions) -> Result<DesignOutcom
             BTreeMap::from([("alpha".to_string(), *alpha), ("kmax".to_string(), *kmax)]),
         ),
         ProgramChoice::File(p) => (
-            std::fs::read_to_string(p).map_err(|source| DesignError::SpecFile {
+            crate::files::read_input(p).map_err(|source| DesignError::SpecFile {
                 path: p.clone(),
                 source,
             })?,

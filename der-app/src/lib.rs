@@ -26,6 +26,7 @@ pub mod control;
 pub mod data;
 pub mod design;
 pub mod equilibrium;
+pub mod files;
 pub mod microgrid;
 pub mod plant;
 pub mod remainder;

@@ -5,7 +5,9 @@
 //!   --validate--> metrics, P/Q tracking        (report/commands.rs)
 //!   --compare--> vector control at several tunings
 //!   --noise study--> successes over seeds, per noise model and derivative estimator
-//!   --> DIR/report.md (+ validate/, compare/ sub-reports with figures)
+//!   --microgrid (Section 4.5, K designed from data)--> tracking, real-time factor
+//!   --adapt (grid change, online re-design)--> fixed vs re-designed K
+//!   --> DIR/report.md (+ validate/, compare/, microgrid/, adapt/ sub-reports with figures)
 //! ```
 
 use crate::config::{Config, DerivativeMethod, NoiseKind};
@@ -380,6 +382,8 @@ pub fn run_report(
         w.figure(&format!("noise_{i}"), &fig)
             .map_err(|e| e.to_string())?;
     }
+    text.push_str(&microgrid_section(&mut w, cfg, out)?);
+    text.push_str(&adapt_section(&mut w, cfg, out)?);
     let (path, _) = w.finish().map_err(|e| e.to_string())?;
     text.push_str(&format!("report: {}\n", path.display()));
     let design = first.ok_or("no design ran")?;
@@ -388,6 +392,70 @@ pub fn run_report(
         design,
         diverged,
     })
+}
+
+/// The microgrid study (Section 4.5) with its default, data-designed K:
+/// the summary and tracking table in the main report, figures and the
+/// trajectory in `out/microgrid/`.
+fn microgrid_section(w: &mut ReportWriter, cfg: &Config, out: &Path) -> Result<String, String> {
+    use crate::microgrid::study::{run_study, tracking_table, write_section, StudySettings};
+    w.heading("Three-bus microgrid (paper Section 4.5)");
+    let study = run_study(cfg, &StudySettings::default()).map_err(|e| e.to_string())?;
+    let dir = out.join("microgrid");
+    let mut sub =
+        ReportWriter::new(&dir, "Three-bus microgrid (Section 4.5)").map_err(|e| e.to_string())?;
+    write_section(&mut sub, &study).map_err(|e| e.to_string())?;
+    sub.finish().map_err(|e| e.to_string())?;
+    let r = &study.run;
+    w.paragraph(&format!(
+        "The DER's K is designed at run time from data (decay + gain limit); {} s simulated \
+         ({:?} bridge), status **{}**, real-time factor {:.3} (CPU time on one core{}). Figures \
+         (P, Q, currents; bus voltages, wind, battery and grid powers) and the trajectory: \
+         [microgrid/report.md](microgrid/report.md).",
+        r.simulated_time,
+        cfg.microgrid.converter,
+        r.status,
+        r.real_time_factor(),
+        if cfg!(debug_assertions) {
+            ", debug build"
+        } else {
+            ""
+        }
+    ));
+    w.paragraph(&study.gain_description());
+    let t = tracking_table(r);
+    w.table(&t);
+    w.figure(
+        "microgrid_der",
+        &crate::report::figures::microgrid_pq_figure(
+            r,
+            &study.pq_log,
+            "Microgrid: DER P, Q and currents (Fig. 12)",
+        ),
+    )
+    .map_err(|e| e.to_string())?;
+    Ok(format!("== microgrid\n{}{}", study.summary(), t.to_text()))
+}
+
+/// The online re-design study (`der adapt` defaults): the comparison table
+/// in the main report, the per-change figures in `out/adapt/`.
+fn adapt_section(w: &mut ReportWriter, cfg: &Config, out: &Path) -> Result<String, String> {
+    use crate::adapt::{comparison_table, default_changes, run_and_write, AdaptSettings};
+    w.heading("Online re-design when the grid changes");
+    let settings = AdaptSettings::default();
+    let dir = out.join("adapt");
+    let mut sub = ReportWriter::new(&dir, "Online re-design when the grid changes")
+        .map_err(|e| e.to_string())?;
+    let (text, runs) =
+        run_and_write(cfg, &default_changes(), &settings, &mut sub).map_err(|e| e.to_string())?;
+    sub.finish().map_err(|e| e.to_string())?;
+    w.paragraph(
+        "Fixed K0 (designed from the nominal data) against K re-designed from a 0.1 s data \
+         window taken after the grid inductance L_g changes (lumped plant; details, the \
+         bumpless switch and the figures: [adapt/report.md](adapt/report.md)).",
+    );
+    w.table(&comparison_table(&runs));
+    Ok(format!("== adapt\n{text}"))
 }
 
 /// `der report` and `der demo`.

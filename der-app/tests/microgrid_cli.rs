@@ -1,5 +1,7 @@
-//! `der microgrid` end to end on a short timeline: writes the trajectory CSV
-//! and the summary with the real-time factor; a missing gain is an error.
+//! `der microgrid` end to end on a short timeline: with a given K and with
+//! the default K designed from data, it writes report.md (tracking table,
+//! Fig. 12-style figures), the trajectory CSV and the summary with the
+//! real-time factor; a bad gain is an error naming the argument.
 
 mod switched_support;
 
@@ -52,7 +54,47 @@ fn microgrid_command_writes_trajectory_and_summary() {
         .expect("summary")
         .contains("[0.20, 0.30] s"));
 
-    let r = der(&["microgrid", "--config", c, "--out", o]);
+    let report = std::fs::read_to_string(out.join("report.md")).expect("report.md");
+    assert!(report.contains("given with --k"), "{report}");
+
+    // Without --k: the K designed at run time, with its verdict.
+    let out2 = dir.join("out-default");
+    let o2 = out2.to_str().expect("utf8");
+    let r = der(&["microgrid", "--config", c, "--out", o2]);
+    let text = String::from_utf8_lossy(&r.stdout);
+    assert!(
+        r.status.success(),
+        "{text}{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    assert!(text.contains("designed at run time"), "{text}");
+    assert!(text.contains("verdict"), "{text}");
+    let report = std::fs::read_to_string(out2.join("report.md")).expect("report.md");
+    for needle in [
+        "real-time factor",
+        "RMS error P [W]",
+        "microgrid_der.svg",
+        "microgrid_network.svg",
+        "specs/der_program20_limited.lmi",
+    ] {
+        assert!(report.contains(needle), "{needle}: {report}");
+    }
+    for f in [
+        "microgrid_der.svg",
+        "microgrid_der.png",
+        "microgrid_network.svg",
+        "microgrid_network.png",
+        "trajectory.csv",
+        "summary.txt",
+    ] {
+        let len = std::fs::metadata(out2.join(f))
+            .map(|m| m.len())
+            .unwrap_or(0);
+        assert!(len > 100, "{f}: {len} bytes");
+    }
+
+    let r = der(&["microgrid", "--config", c, "--out", o, "--k", "1,2;3,4"]);
     assert!(!r.status.success());
-    assert!(String::from_utf8_lossy(&r.stderr).contains("--gain"));
+    assert!(String::from_utf8_lossy(&r.stderr).contains("--k"));
+    let _ = std::fs::remove_dir_all(&dir);
 }

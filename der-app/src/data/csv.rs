@@ -110,56 +110,16 @@ pub fn to_csv_string(data: &DataSet) -> String {
     out
 }
 
-/// Write `text` to `path` atomically: a temporary file in the same directory,
-/// then a rename, so a reader never sees a half-written file.
+/// Write `text` to `path` atomically, never over an input of this run
+/// (see [`crate::files::write_atomic`]).
 pub fn write_atomic(path: &Path, text: &str) -> Result<(), DataError> {
-    let io = |source| DataError::Io {
+    crate::files::write_atomic(path, text.as_bytes()).map_err(|source| DataError::Io {
         path: path.display().to_string(),
         source,
-    };
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
-    std::fs::write(&tmp, text).map_err(|e| io(explain_write_error(path, e)))?;
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        io(e)
     })
 }
 
-/// The directory an output file goes to (`.` for a bare file name).
-fn target_dir(path: &Path) -> &Path {
-    match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    }
-}
-
-/// A write error in terms of the target directory: missing, not a
-/// directory, or not writable (read-only, permissions).
-pub fn explain_write_error(path: &Path, e: std::io::Error) -> std::io::Error {
-    use std::io::{Error, ErrorKind};
-    let dir = target_dir(path);
-    match e.kind() {
-        ErrorKind::NotFound if !dir.exists() => Error::new(
-            ErrorKind::NotFound,
-            format!(
-                "the directory {} does not exist (create it first)",
-                dir.display()
-            ),
-        ),
-        ErrorKind::NotFound | ErrorKind::NotADirectory if !dir.is_dir() => {
-            Error::new(e.kind(), format!("{} is not a directory", dir.display()))
-        }
-        ErrorKind::PermissionDenied | ErrorKind::ReadOnlyFilesystem => Error::new(
-            e.kind(),
-            format!("cannot write in the directory {}: {e}", dir.display()),
-        ),
-        _ => e,
-    }
-}
+pub use crate::files::explain_write_error;
 
 /// Write a data set file atomically.
 pub fn write_data_set(path: &Path, data: &DataSet) -> Result<(), DataError> {
@@ -168,7 +128,7 @@ pub fn write_data_set(path: &Path, data: &DataSet) -> Result<(), DataError> {
 
 /// Read and validate a data set file.
 pub fn read_data_set(path: &Path) -> Result<DataSet, DataError> {
-    let text = std::fs::read_to_string(path).map_err(|source| DataError::Io {
+    let text = crate::files::read_input(path).map_err(|source| DataError::Io {
         path: path.display().to_string(),
         source,
     })?;

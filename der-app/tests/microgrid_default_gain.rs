@@ -1,0 +1,45 @@
+//! `der microgrid` without --k: the DER's K is designed at run time from a
+//! data experiment on its own (filtered) plant with the decay + gain-limit
+//! program, and the paper's scenario (3 s: P 3 -> 3.6 kW at 1 s, Q 2 -> 1.6
+//! kVAR at 2 s) runs to completion, each segment settled within 0.8 s, with P and Q errors after settling below 3 % of P* and 5 % of
+//! Q* (P, Q at the filter capacitor, the outer loops regulate the
+//! converter-terminal estimate, so the filter's share remains).
+
+use der_app::config::Config;
+use der_app::microgrid::study::{run_study, GainSource, StudySettings};
+use der_app::plant::switched::ConverterKind;
+use der_app::sim::SimStatus;
+
+fn paper(converter: ConverterKind) -> Config {
+    let mut cfg = Config::default();
+    cfg.microgrid.converter = converter;
+    cfg
+}
+
+#[test]
+fn default_gain_is_designed_and_tracks_the_power_steps() {
+    for kind in [ConverterKind::Averaged, ConverterKind::Switched] {
+        let cfg = paper(kind);
+        let study = run_study(&cfg, &StudySettings::default()).expect("study runs");
+        let GainSource::Designed(o) = &study.source else {
+            panic!("the default K must be designed");
+        };
+        assert!(o.lmi_certified, "{}", o.verdict());
+        assert_eq!(o.k, Some(study.k));
+        assert!(study.gain_description().contains("verdict"));
+        let run = &study.run;
+        assert_eq!(run.status, SimStatus::Completed, "{kind:?}");
+        assert_eq!(run.overmodulated_periods, 0, "{kind:?}");
+        assert_eq!(run.tracking.len(), 3);
+        for t in &run.tracking {
+            assert!(t.settling.is_some_and(|s| s < 0.8), "{kind:?}: {t:?}");
+            assert!(t.error[0].abs() < 0.03 * t.reference[0], "{kind:?}: {t:?}");
+            assert!(t.error[1].abs() < 0.05 * t.reference[1], "{kind:?}: {t:?}");
+        }
+        // The steps are followed: the segment means differ by about the steps.
+        let m: Vec<[f64; 2]> = run.tracking.iter().map(|t| t.mean).collect();
+        assert!((m[1][0] - m[0][0] - 600.0).abs() < 60.0, "{m:?}");
+        assert!((m[2][1] - m[1][1] + 400.0).abs() < 60.0, "{m:?}");
+        assert!(run.real_time_factor() > 0.0);
+    }
+}
