@@ -292,7 +292,7 @@ pub fn parse_gain_inline(s: &str) -> Result<Gain, CliError> {
 pub fn read_gain_file(path: &Path) -> Result<Gain, CliError> {
     let name = path.display().to_string();
     let text =
-        std::fs::read_to_string(path).map_err(|e| arg_err("--gain", format!("{name}: {e}")))?;
+        crate::files::read_input(path).map_err(|e| arg_err("--gain", format!("{name}: {e}")))?;
     let value: serde_json::Value =
         serde_json::from_str(&text).map_err(|e| arg_err("--gain", format!("{name}: {e}")))?;
     let m = match &value {

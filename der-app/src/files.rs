@@ -155,6 +155,10 @@ mod tests {
     #[test]
     fn a_missing_directory_is_named() {
         let e = write_atomic(Path::new("/nonexistent-der-dir/x.csv"), b"x").unwrap_err();
-        assert!(e.to_string().contains("/nonexistent-der-dir does not exist"), "{e}");
+        assert!(
+            e.to_string()
+                .contains("/nonexistent-der-dir does not exist"),
+            "{e}"
+        );
     }
 }

@@ -140,3 +140,36 @@ fn bad_config_names_the_field() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("experiment.h"), "{}", stderr(&o));
 }
+
+/// An output path that is an input of the same run (the config, or the data
+/// set, under another spelling) is refused and the input is left as it was.
+#[test]
+fn outputs_never_overwrite_inputs() {
+    let config = tmp("guard.toml");
+    std::fs::write(&config, stdout(&der(&["params"]))).expect("write");
+    let before = std::fs::read(&config).expect("read");
+    let c = config.to_str().expect("utf8");
+    let o = der(&["collect", "--config", c, "--out", c]);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("is an input of this run"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(std::fs::read(&config).expect("read"), before);
+
+    let data = tmp("guard.csv");
+    let d = data.to_str().expect("utf8");
+    let o = der(&["collect", "--out", d]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let before = std::fs::read(&data).expect("read");
+    let same = data.parent().expect("dir").join(".").join("guard.csv");
+    let o = der(&["design", "--data", d, "--out", same.to_str().expect("utf8")]);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("is an input of this run"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(std::fs::read(&data).expect("read"), before);
+}
