@@ -300,6 +300,13 @@ pub fn write_section(w: &mut ReportWriter, study: &MicrogridStudy) -> Result<(),
          measured over the whole segment (including the step response).",
     );
     w.table(&tracking_table(r));
+    w.paragraph(
+        "Start-up: the network starts in the phasor steady state with the DER at the lumped \
+         model's equilibrium (xe, ue) for (p0, q0), whose v_g = 380 V is not the actual PCC \
+         voltage (bus 1 at about 0.985 pu) and whose L folds the filter; u = ue is therefore \
+         not the DER's steady input, and the first tenths of a second show the outer loops \
+         removing that mismatch (it is in the first segment's RMS error).",
+    );
     w.figure(
         "microgrid_der",
         &microgrid_pq_figure(
