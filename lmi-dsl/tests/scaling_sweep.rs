@@ -17,54 +17,11 @@
 
 use faer::Mat;
 use lmi_dsl::program::{Program, SolveOptions, Solved};
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 use std::collections::BTreeMap;
 
-fn spec() -> String {
-    let path = format!("{}/../specs/der_program20.lmi", env!("CARGO_MANIFEST_DIR"));
-    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
-}
-
-/// The DER plant's linearisation (NOTES.md eq. 13) at the paper's equilibrium.
-fn der_a_b() -> (Mat<f64>, Mat<f64>) {
-    let (l, r, vg, wg) = (2.62e-3, 3.5, 380.0, 377.0);
-    let (xe1, xe2) = (15.0, 10.0);
-    let xe3 = f64::asin(-(r / vg) * xe2 - (l / vg) * xe1 * wg);
-    let a = Mat::from_fn(3, 3, |i, j| match (i, j) {
-        (0, 0) | (1, 1) => -r / l,
-        (0, 1) => wg,
-        (1, 0) => -wg,
-        (0, 2) => vg / l * xe3.sin(),
-        (1, 2) => -vg / l * xe3.cos(),
-        _ => 0.0,
-    });
-    let b = Mat::from_fn(3, 2, |i, j| match (i, j) {
-        (0, 0) => 1.0 / l,
-        (0, 1) => xe2,
-        (1, 1) => -xe1,
-        (2, 1) => -1.0,
-        _ => 0.0,
-    });
-    (a, b)
-}
-
-/// SI data with a remainder of size `rem` in the current rows.
-fn data_si(t: usize, rem: f64, seed: u64) -> BTreeMap<String, Mat<f64>> {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let (a, b) = der_a_b();
-    let x0 = Mat::from_fn(3, t, |i, _| rng.gen_range(-1.0..1.0) * [2.0, 2.0, 0.02][i]);
-    let u0 = Mat::from_fn(2, t, |i, _| rng.gen_range(-1.0..1.0) * [10.0, 5.0][i]);
-    let d = Mat::from_fn(3, t, |i, _| {
-        if i < 2 {
-            rng.gen_range(-rem..=rem)
-        } else {
-            0.0
-        }
-    });
-    let x1 = &a * &x0 + &b * &u0 + d;
-    BTreeMap::from([("X1".into(), x1), ("X0".into(), x0), ("U0".into(), u0)])
-}
+#[path = "support/der_plant.rs"]
+mod der_plant;
+use der_plant::{data, der_a_b, max_real_eigenvalue, spec};
 
 fn diag(v: &[f64]) -> Mat<f64> {
     Mat::from_fn(v.len(), v.len(), |i, j| if i == j { v[i] } else { 0.0 })
@@ -83,19 +40,14 @@ fn scaled(
 }
 
 fn solve(d: BTreeMap<String, Mat<f64>>, dr: f64) -> Solved {
-    let p = Program::from_text("der_program20.lmi", &spec(), 1e-6).expect("spec");
+    let p =
+        Program::from_text("der_program20.lmi", &spec("der_program20.lmi"), 1e-6).expect("spec");
     p.solve(
         d,
         BTreeMap::from([("dr".into(), dr)]),
         &SolveOptions::default(),
     )
     .expect("solve")
-}
-
-fn max_real_eigenvalue(m: &Mat<f64>) -> f64 {
-    m.eigenvalues()
-        .map(|e| e.iter().map(|z| z.re).fold(f64::MIN, f64::max))
-        .unwrap_or(f64::NAN)
 }
 
 /// The remainder D has entries up to 0.1 over 40 samples, so its norm
@@ -111,7 +63,7 @@ fn program20_solves_the_same_in_si_per_unit_and_scaled_units() {
 fn sweep(seed: u64) {
     let (a, b) = der_a_b();
     let dr = 1.0;
-    let base = data_si(40, 0.1, seed);
+    let base = data(40, 0.1, seed);
     let si = solve(base.clone(), dr);
     assert!(si.certified(), "SI (seed {seed}): {:?}", si.failures());
     assert!(max_real_eigenvalue(&(&a + &b * si.output("K").unwrap().unwrap())) < 0.0);

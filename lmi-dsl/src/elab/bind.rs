@@ -97,6 +97,19 @@ struct Binder<'a> {
     problem: ir::Problem,
 }
 
+impl<'a> Binder<'a> {
+    fn new(spec: &'a Elaborated) -> Self {
+        Binder {
+            spec,
+            free: vec![None; spec.free_dims.len()],
+            data: vec![None; spec.data.len()],
+            params: spec.params.iter().map(|p| p.value).collect(),
+            fixed_by: vec![None; spec.free_dims.len()],
+            problem: ir::Problem::new(),
+        }
+    }
+}
+
 fn shape_text(r: usize, c: usize) -> String {
     format!("{r} x {c}")
 }
@@ -114,14 +127,7 @@ impl Elaborated {
         &self,
         inputs: &Bindings,
     ) -> Result<BTreeMap<String, usize>, Vec<BindError>> {
-        let mut b = Binder {
-            spec: self,
-            free: vec![None; self.free_dims.len()],
-            data: vec![None; self.data.len()],
-            params: self.params.iter().map(|p| p.value).collect(),
-            fixed_by: vec![None; self.free_dims.len()],
-            problem: ir::Problem::new(),
-        };
+        let mut b = Binder::new(self);
         let mut errs = b.inputs(inputs);
         if errs.is_empty() {
             errs.extend(b.free_dims());
@@ -140,14 +146,7 @@ impl Elaborated {
     /// Binds data and params and lowers the spec to an [`ir::Problem`].
     /// Reports every binding error found.
     pub fn bind(&self, inputs: &Bindings) -> Result<ir::Problem, Vec<BindError>> {
-        let mut b = Binder {
-            spec: self,
-            free: vec![None; self.free_dims.len()],
-            data: vec![None; self.data.len()],
-            params: self.params.iter().map(|p| p.value).collect(),
-            fixed_by: vec![None; self.free_dims.len()],
-            problem: ir::Problem::new(),
-        };
+        let mut b = Binder::new(self);
         if let Some(m) = inputs.strict_margin {
             b.problem.settings.strict_margin = m;
         }

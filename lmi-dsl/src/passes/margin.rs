@@ -17,17 +17,22 @@ use crate::syntax::ast::{BinOp, Expr, ExprKind, Ident, Item, ParamDecl, RelOp, S
 use super::PassSettings;
 use crate::diagnostics::Diagnostic;
 
-/// A strict inequality needs a positive margin: the error when the spec has a
-/// `<` or `>` and its margin (a declared `param eps`, else `settings.eps`) is
-/// not a positive finite number.
-pub fn non_positive(spec: &Spec, settings: &PassSettings) -> Option<Diagnostic> {
-    let first = spec.items.iter().find_map(|i| match i {
+/// The first strict inequality (`<` or `>`) of the spec.
+fn first_strict(spec: &Spec) -> Option<&crate::syntax::ast::Constraint> {
+    spec.items.iter().find_map(|i| match i {
         Item::SubjectTo(s) => s
             .constraints
             .iter()
             .find(|c| matches!(c.relation.op, RelOp::Lt | RelOp::Gt)),
         _ => None,
-    })?;
+    })
+}
+
+/// A strict inequality needs a positive margin: the error when the spec has a
+/// `<` or `>` and its margin (a declared `param eps`, else `settings.eps`) is
+/// not a positive finite number.
+pub fn non_positive(spec: &Spec, settings: &PassSettings) -> Option<Diagnostic> {
+    let first = first_strict(spec)?;
     let declared = spec.items.iter().find_map(|i| match i {
         Item::Param(p) if p.name.name == "eps" => Some(p),
         _ => None,
@@ -54,16 +59,7 @@ pub fn non_positive(spec: &Spec, settings: &PassSettings) -> Option<Diagnostic> 
 /// the passes): `eps` when declared (or free), a fresh name otherwise;
 /// `None` without strict inequalities.
 pub fn margin_param(spec: &Spec) -> Option<(String, bool)> {
-    let strict = spec.items.iter().any(|i| match i {
-        Item::SubjectTo(s) => s
-            .constraints
-            .iter()
-            .any(|c| matches!(c.relation.op, RelOp::Lt | RelOp::Gt)),
-        _ => false,
-    });
-    if !strict {
-        return None;
-    }
+    first_strict(spec)?;
     let declared = spec
         .items
         .iter()
@@ -87,13 +83,7 @@ pub fn non_positive_override(
     if value.is_finite() && value > 0.0 {
         return None;
     }
-    let first = spec.items.iter().find_map(|i| match i {
-        Item::SubjectTo(s) => s
-            .constraints
-            .iter()
-            .find(|c| matches!(c.relation.op, RelOp::Lt | RelOp::Gt)),
-        _ => None,
-    })?;
+    let first = first_strict(spec)?;
     Some(
         Diagnostic::new(
             format!("strict inequality with a non-positive margin: --param {name}={value}"),
