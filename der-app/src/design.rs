@@ -170,8 +170,14 @@ impl DesignOutcome {
             }
             (true, Verdict::FalsifiedByTheData) => format!(
                 "NOT certified: the LMI check passed, but the data falsify the bound R R' <= DR DR' \
-                 (lower bound {:.3e} > assumed {:.3e}); Theorem 1 guarantees nothing here",
-                self.remainder.lower_bound, self.remainder.assumed
+                 (lambda_min(DR DR' - X1 Pi X1') = {:.3e} < -{:.1e}; lambda_max of the lower bound \
+                 {:.3e}, of DR DR' {:.3e}; smallest scaling of DR the data allow: {}); \
+                 Theorem 1 guarantees nothing here",
+                self.remainder.margin,
+                self.remainder.tolerance,
+                self.remainder.lower_bound,
+                self.remainder.assumed,
+                self.remainder.smallest_scaling
             ),
             (false, _) if self.check_failures.is_empty() => format!("NOT certified: {}", self.status),
             (false, _) => format!("NOT certified: {} ({})", self.status, self.check_failures.join("; ")),
