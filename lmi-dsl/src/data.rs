@@ -77,10 +77,79 @@ pub enum DataError {
     },
 }
 
+/// 1-based character column of byte offset `at` of `line`.
+fn column(line: &str, at: usize) -> usize {
+    line[..at].chars().count() + 1
+}
+
+/// Appends the entries of one line to `out`; returns how many there were.
+fn parse_line(
+    line: &str,
+    line_no: usize,
+    path: &str,
+    out: &mut Vec<f64>,
+) -> Result<usize, DataError> {
+    let mut count = 0;
+    let mut expect_entry = true; // after a comma (or at the start)
+    let mut had_comma = false;
+    let is_sep = |c: char| c == ',' || c == ';';
+    let mut chars = line.char_indices().peekable();
+    while let Some((at, c)) = chars.next() {
+        if is_sep(c) {
+            if expect_entry {
+                return Err(DataError::EmptyEntry {
+                    path: path.into(),
+                    line: line_no,
+                    col: column(line, at),
+                });
+            }
+            expect_entry = true;
+            had_comma = true;
+        } else if !c.is_whitespace() {
+            let mut end = line.len();
+            while let Some(&(b, d)) = chars.peek() {
+                if d.is_whitespace() || is_sep(d) {
+                    end = b;
+                    break;
+                }
+                chars.next();
+            }
+            let text = &line[at..end];
+            let v: f64 = text.parse().map_err(|_| DataError::NotANumber {
+                path: path.into(),
+                line: line_no,
+                col: column(line, at),
+                text: text.to_string(),
+            })?;
+            if !v.is_finite() {
+                return Err(DataError::NotFinite {
+                    path: path.into(),
+                    line: line_no,
+                    col: column(line, at),
+                    text: text.to_string(),
+                });
+            }
+            out.push(v);
+            count += 1;
+            expect_entry = false;
+        }
+    }
+    if had_comma && expect_entry {
+        return Err(DataError::EmptyEntry {
+            path: path.into(),
+            line: line_no,
+            col: line.chars().count() + 1,
+        });
+    }
+    Ok(count)
+}
+
 /// Parses text: one row per line, entries separated by commas and/or
-/// whitespace. `path` is only used in messages.
+/// whitespace. `path` is only used in messages. One pass over the text, the
+/// entries collected row by row into one buffer (no allocation per line).
 pub fn parse_text(src: &str, path: &str) -> Result<Mat<f64>, DataError> {
-    let mut rows: Vec<Vec<f64>> = Vec::new();
+    let mut values: Vec<f64> = Vec::new();
+    let mut nrows = 0;
     let mut first_len = 0;
     for (ln, raw) in src.lines().enumerate() {
         let line_no = ln + 1;
@@ -88,79 +157,29 @@ pub fn parse_text(src: &str, path: &str) -> Result<Mat<f64>, DataError> {
         if line.trim().is_empty() {
             continue;
         }
-        let mut row = Vec::new();
-        // Scan tokens, tracking 1-based character columns.
-        let chars: Vec<(usize, char)> = line.char_indices().collect();
-        let mut k = 0;
-        let mut expect_entry = true; // after a comma (or at the start)
-        let mut had_comma = false;
-        while k < chars.len() {
-            let c = chars[k].1;
-            if c == ',' || c == ';' {
-                if expect_entry {
-                    return Err(DataError::EmptyEntry {
-                        path: path.into(),
-                        line: line_no,
-                        col: k + 1,
-                    });
-                }
-                expect_entry = true;
-                had_comma = true;
-                k += 1;
-            } else if c.is_whitespace() {
-                k += 1;
-            } else {
-                let start = k;
-                while k < chars.len()
-                    && !chars[k].1.is_whitespace()
-                    && chars[k].1 != ','
-                    && chars[k].1 != ';'
-                {
-                    k += 1;
-                }
-                let text: String = chars[start..k].iter().map(|(_, c)| *c).collect();
-                let v: f64 = text.parse().map_err(|_| DataError::NotANumber {
-                    path: path.into(),
-                    line: line_no,
-                    col: start + 1,
-                    text: text.clone(),
-                })?;
-                if !v.is_finite() {
-                    return Err(DataError::NotFinite {
-                        path: path.into(),
-                        line: line_no,
-                        col: start + 1,
-                        text,
-                    });
-                }
-                row.push(v);
-                expect_entry = false;
-            }
-        }
-        if had_comma && expect_entry {
-            return Err(DataError::EmptyEntry {
-                path: path.into(),
-                line: line_no,
-                col: chars.len() + 1,
-            });
-        }
-        if rows.is_empty() {
-            first_len = row.len();
-        } else if row.len() != first_len {
+        let found = parse_line(line, line_no, path, &mut values)?;
+        if nrows == 0 {
+            first_len = found;
+            // Reserve for the rest of the file at this row's density.
+            let per_byte = found as f64 / (raw.len().max(1) as f64);
+            values.reserve((per_byte * src.len() as f64) as usize);
+        } else if found != first_len {
             return Err(DataError::Ragged {
                 path: path.into(),
                 line: line_no,
-                row: rows.len() + 1,
-                found: row.len(),
+                row: nrows + 1,
+                found,
                 expected: first_len,
             });
         }
-        rows.push(row);
+        nrows += 1;
     }
-    if rows.is_empty() {
+    if nrows == 0 {
         return Err(DataError::Empty { path: path.into() });
     }
-    Ok(Mat::from_fn(rows.len(), first_len, |i, j| rows[i][j]))
+    Ok(Mat::from_fn(nrows, first_len, |i, j| {
+        values[i * first_len + j]
+    }))
 }
 
 /// What a JSON file holds.

@@ -17,16 +17,20 @@
 //! An equality on a structurally symmetric square `M` uses its upper triangle only.
 //! Entries that are identically zero produce no triplet (and no row, except inside
 //! a PSD block, whose size is fixed, or where a margin makes `0 >= m` a real
-//! requirement). A `1 x 1` LMI becomes one nonnegative row. Maximisation is
+//! requirement). A `1 x 1` LMI becomes one nonnegative row. A big
+//! arrow-shaped LMI (a small head, a long tail with no tail-tail entries, as
+//! program (20) in full form) is split into one small block per tail index
+//! with extra unknowns after the problem's own ([`arrow`]). Maximisation is
 //! `minimize -c'x`; [`ConicProblem::user_objective`] undoes the sign.
 
+pub mod arrow;
 pub mod svec;
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::SupportedConeT;
 use serde::Serialize;
 
-use crate::ir::{ConstraintKind, LinExpr, Objective, Problem, VarKind};
+use crate::ir::{AffineMat, ConstraintKind, LinExpr, Objective, Problem, VarKind};
 use svec::{svec_index, svec_len};
 
 /// Errors of compilation: the IR violated an invariant checked by [`Problem::validate`].
@@ -176,6 +180,10 @@ struct Builder {
     b: Vec<f64>,
     rows: Vec<RowOrigin>,
     blocks: Vec<ConeBlock>,
+    /// Number of the problem's own unknowns; extra unknowns come after.
+    n: usize,
+    /// Name and entry of each extra unknown (of an [`arrow`] split).
+    extra_columns: Vec<(String, (usize, usize))>,
 }
 
 impl Builder {
@@ -187,6 +195,107 @@ impl Builder {
         }
         self.b.push(rhs);
         self.rows.push(origin);
+    }
+
+    /// A new extra unknown; returns its column.
+    fn extra(&mut self, name: &str, entry: (usize, usize)) -> usize {
+        self.extra_columns.push((name.to_string(), entry));
+        self.n + self.extra_columns.len() - 1
+    }
+
+    /// An arrow-shaped `sign * M <= -m I` (see [`arrow`]): with
+    /// `N = -sign M - m I`, one PSD block `[W_g, N_Hg; N_gH, N_gg]` per group
+    /// g of tail indices (a nonnegative row `N_kk >= 0` for a tail index that
+    /// touches no head index), then the equality rows `sum_g W_g = N_HH`.
+    /// The unknowns are the partial sums `U_g = W_0 + ... + W_g`.
+    fn arrow_lmi(
+        &mut self,
+        m: &AffineMat,
+        split: &arrow::ArrowSplit,
+        sign: f64,
+        margin: f64,
+        ci: usize,
+    ) {
+        let head = &split.head;
+        let h = head.len();
+        let origin = |i: usize, j: usize| RowOrigin {
+            constraint: ci,
+            entry: (i.min(j), i.max(j)),
+        };
+        let name = format!("(split of constraint {ci})");
+        let (touching, alone): (Vec<usize>, Vec<usize>) = split.tail.iter().partition(|&&k| {
+            head.iter()
+                .any(|&a| m.get(a, k).is_some() || m.get(k, a).is_some())
+        });
+        for &k in &alone {
+            let first = self.b.len();
+            let e = m.entry(k, k);
+            self.row(&e, sign, -sign * e.constant - margin, origin(k, k));
+            self.close(first, Cone::Nonneg(0), ci);
+        }
+        // u[g][svec_index(a, b)]: the extra unknowns U_g = W_0 + ... + W_g
+        // (partial sums, so that every row stays short: W_g = U_g - U_{g-1}).
+        let mut u_cols: Vec<Vec<usize>> = Vec::new();
+        let zero = LinExpr::default();
+        for g in touching.chunks(arrow::TAIL_PER_BLOCK) {
+            let first = self.b.len();
+            let local = |l: usize| if l < h { head[l] } else { g[l - h] };
+            let mut cols = Vec::with_capacity(svec_len(h));
+            for lj in 0..h + g.len() {
+                for li in 0..=lj {
+                    let (i, j) = (local(li), local(lj));
+                    if lj < h {
+                        // Head-head entry: the extra unknown W_g(a, b).
+                        let col = self.extra(&name, (i, j));
+                        cols.push(col);
+                        let r = self.b.len();
+                        let f = if li == lj {
+                            1.0
+                        } else {
+                            std::f64::consts::SQRT_2
+                        };
+                        self.triplets.push((r, col, -f));
+                        if let Some(prev) = u_cols.last() {
+                            self.triplets.push((r, prev[cols.len() - 1], f));
+                        }
+                        self.b.push(0.0);
+                        self.rows.push(origin(i, j));
+                    } else if li >= h && li != lj {
+                        // Two tail indices: structurally zero.
+                        self.row(&zero, sign, 0.0, origin(i, j));
+                    } else {
+                        let f = if i == j {
+                            1.0
+                        } else {
+                            std::f64::consts::SQRT_2
+                        };
+                        let e = arrow::sym_entry(m, i, j, f);
+                        let diag_margin = if i == j { margin } else { 0.0 };
+                        self.row(&e, sign, -sign * e.constant - diag_margin, origin(i, j));
+                    }
+                }
+            }
+            self.close(first, Cone::PsdTriangle(h + g.len()), ci);
+            u_cols.push(cols);
+        }
+        let first = self.b.len();
+        for lj in 0..h {
+            for li in 0..=lj {
+                let e = arrow::sym_entry(m, head[li], head[lj], 1.0);
+                let diag_margin = if li == lj { margin } else { 0.0 };
+                let r = self.b.len();
+                self.row(
+                    &e,
+                    sign,
+                    -sign * e.constant - diag_margin,
+                    origin(head[li], head[lj]),
+                );
+                if let Some(last) = u_cols.last() {
+                    self.triplets.push((r, last[svec_index(li, lj)], 1.0));
+                }
+            }
+        }
+        self.close(first, Cone::Zero(0), ci);
     }
 
     /// Opens (or extends) a cone block covering the rows appended since `first_row`.
@@ -237,6 +346,8 @@ pub fn compile(problem: &Problem) -> Result<ConicProblem, CompileError> {
         b: Vec::new(),
         rows: Vec::new(),
         blocks: Vec::new(),
+        n,
+        extra_columns: Vec::new(),
     };
     let zero = LinExpr::default();
     for (ci, c) in problem.constraints.iter().enumerate() {
@@ -282,6 +393,10 @@ pub fn compile(problem: &Problem) -> Result<ConicProblem, CompileError> {
                 } else {
                     -1.0
                 };
+                if let Some(split) = arrow::arrow_split(m) {
+                    bld.arrow_lmi(m, &split, sign, c.margin, ci);
+                    continue;
+                }
                 for j in 0..side {
                     for i in 0..=j {
                         let e = if i == j {
@@ -305,6 +420,7 @@ pub fn compile(problem: &Problem) -> Result<ConicProblem, CompileError> {
         }
     }
 
+    let n = n + bld.extra_columns.len();
     let mut q = vec![0.0; n];
     let (sign, constant, has_objective) = match &problem.objective {
         Objective::Feasibility => (1.0, 0.0, false),
@@ -337,7 +453,10 @@ pub fn compile(problem: &Problem) -> Result<ConicProblem, CompileError> {
         b,
         rows,
         blocks,
+        extra_columns,
+        ..
     } = bld;
+    columns.extend(extra_columns);
     Ok(ConicProblem {
         n,
         m: b.len(),

@@ -535,7 +535,7 @@ fn reduce_one(
     if scan.found.is_empty() {
         return None;
     }
-    // W' (T x p), finite, consistent T.
+    // W = [W_1; W_2; ...] (p x T), finite, consistent T.
     let ws: Vec<&Mat<f64>> = scan.found.iter().map(|w| &data[w]).collect();
     let t = ws[0].ncols();
     if ws.iter().any(|w| w.ncols() != t) {
@@ -545,21 +545,13 @@ fn reduce_one(
     if p == 0 || t == 0 {
         return None;
     }
-    let mut wt = Mat::<f64>::zeros(t, p);
-    let mut off = 0;
-    for w in &ws {
-        for i in 0..w.nrows() {
-            for j in 0..t {
-                let v = w[(i, j)];
-                if !v.is_finite() {
-                    return None;
-                }
-                wt[(j, off + i)] = v;
-            }
-        }
-        off += w.nrows();
+    let all_finite = ws
+        .iter()
+        .all(|w| (0..t).all(|j| (0..w.nrows()).all(|i| w[(i, j)].is_finite())));
+    if !all_finite {
+        return None;
     }
-    let basis = row_space_basis(&wt)?;
+    let basis = row_space_basis_of(&ws)?;
     let r = basis.ncols();
     if r == 0 || r >= t {
         return None;
@@ -640,24 +632,97 @@ fn reduce_one(
 /// vectors whose singular value exceeds `max(T, p) * eps * sigma_max`.
 /// `None` if the SVD fails.
 pub fn row_space_basis(wt: &Mat<f64>) -> Option<Mat<f64>> {
-    let (t, p) = (wt.nrows(), wt.ncols());
-    // Thin QR first (W' = Q1 R), then the SVD of the small R: same basis,
-    // without an SVD of a tall matrix.
-    let qr = wt.qr();
-    let q1 = qr.compute_thin_Q();
-    let rr = qr.thin_R().to_owned();
+    let w = wt.transpose().to_owned();
+    row_space_basis_of(&[&w])
+}
+
+/// Rows of `W'` per chunk of the tall-skinny QR.
+const CHUNK: usize = 2048;
+
+/// [`row_space_basis`] of `W' = [W_1; W_2; ...]'`, from the factors (each
+/// `p_i x T`) without forming `W'`. In O(T p^2) work:
+/// 1. `R` (p x p) of a thin QR `W' = Q1 R`, by a tall-skinny QR over chunks
+///    of rows (`R` of `[R_prev; chunk]`, chunk by chunk);
+/// 2. the SVD `R = U S V'`; the kept part `S_r`, `V_r` (singular values of
+///    `W'` above the rank tolerance);
+/// 3. `B = W' V_r S_r^-1` (`= Q1 U_r`, the left singular vectors);
+/// 4. one Cholesky re-orthogonalisation `B <- B L'^-1` with `B'B = L L'`, so
+///    the basis is orthonormal to rounding however small the kept `S_r`.
+pub fn row_space_basis_of(ws: &[&Mat<f64>]) -> Option<Mat<f64>> {
+    let t = ws.first()?.ncols();
+    let p: usize = ws.iter().map(|w| w.nrows()).sum();
+    if p == 0 || t == 0 || ws.iter().any(|w| w.ncols() != t) {
+        return None;
+    }
+    let row_into = |j: usize, out: &mut Mat<f64>, r: usize| {
+        let mut off = 0;
+        for w in ws {
+            for i in 0..w.nrows() {
+                out[(r, off + i)] = w[(i, j)];
+            }
+            off += w.nrows();
+        }
+    };
+    // 1. Tall-skinny QR: R of [R_prev; W'(chunk, :)].
+    let mut r_acc: Option<Mat<f64>> = None;
+    let mut start = 0;
+    while start < t {
+        let end = (start + CHUNK).min(t);
+        let k0 = r_acc.as_ref().map_or(0, |r| r.nrows());
+        let mut stack = Mat::<f64>::zeros(k0 + end - start, p);
+        if let Some(r) = &r_acc {
+            for j in 0..p {
+                for i in 0..k0 {
+                    stack[(i, j)] = r[(i, j)];
+                }
+            }
+        }
+        for j in start..end {
+            row_into(j, &mut stack, k0 + j - start);
+        }
+        r_acc = Some(stack.qr().thin_R().to_owned());
+        start = end;
+    }
+    let rr = r_acc?;
+    // 2. SVD of the small R.
     let svd = rr.thin_svd().ok()?;
     let s = svd.S().column_vector();
     let k = s.nrows();
     let smax = (0..k).map(|i| s[i].abs()).fold(0.0, f64::max);
     let tol = (t.max(p) as f64) * f64::EPSILON * smax;
     let keep: Vec<usize> = (0..k).filter(|&i| s[i].abs() > tol && smax > 0.0).collect();
-    let u = svd.U();
-    let mut ur = Mat::<f64>::zeros(k, keep.len());
-    for (c, &i) in keep.iter().enumerate() {
-        for row in 0..k {
-            ur[(row, c)] = u[(row, i)];
+    let r = keep.len();
+    if r == 0 {
+        return Some(Mat::zeros(t, 0));
+    }
+    let v = svd.V();
+    // 3. B = W' V_r S_r^-1, row by row.
+    let vs = Mat::<f64>::from_fn(p, r, |a, c| v[(a, keep[c])] / s[keep[c]]);
+    let mut b = Mat::<f64>::zeros(t, r);
+    let mut row = Mat::<f64>::zeros(1, p);
+    for j in 0..t {
+        row_into(j, &mut row, 0);
+        for c in 0..r {
+            let mut acc = 0.0;
+            for a in 0..p {
+                acc += row[(0, a)] * vs[(a, c)];
+            }
+            b[(j, c)] = acc;
         }
     }
-    Some(&q1 * &ur)
+    // 4. Re-orthogonalise: B'B = L L', basis = B L'^-1.
+    let g = b.transpose() * &b;
+    let l = g.llt(faer::Side::Lower).ok()?.L().to_owned();
+    let mut linv_t = Mat::<f64>::identity(r, r);
+    // Solve L' X = I (upper triangular) column by column.
+    for c in 0..r {
+        for i in (0..r).rev() {
+            let mut acc = if i == c { 1.0 } else { 0.0 };
+            for m in i + 1..r {
+                acc -= l[(m, i)] * linv_t[(m, c)];
+            }
+            linv_t[(i, c)] = acc / l[(i, i)];
+        }
+    }
+    Some(&b * &linv_t)
 }
