@@ -20,7 +20,7 @@
 //! to SI: K_SI = D_u K_pu D_x^-1.
 
 use crate::data::Matrix;
-use crate::remainder::{gram, lambda_max, remainder_test, true_remainder, RemainderTest, Verdict};
+use crate::remainder::{remainder_test, true_remainder, RemainderTest, Verdict};
 use crate::sim::Gain;
 use crate::validate::closed_loop_eigenvalues;
 use crate::DesignData;
@@ -165,6 +165,13 @@ impl DesignOutcome {
     /// One line: what to believe about this K.
     pub fn verdict(&self) -> String {
         match (self.lmi_certified, self.remainder.verdict) {
+            (true, Verdict::Consistent) if self.remainder.true_remainder_outside() => format!(
+                "certified: the LMI check passed and the data do not falsify the remainder bound \
+                 (but in this simulation the true remainder is outside the assumed set, \
+                 lambda_min(DR DR' - R R') = {:.3e}: the data cannot see it, and Theorem 1's \
+                 assumption is false here)",
+                self.remainder.true_bound_margin.unwrap_or(f64::NAN)
+            ),
             (true, Verdict::Consistent) => {
                 "certified: the LMI check passed and the data do not falsify the remainder bound".into()
             }
@@ -282,8 +289,7 @@ pub fn design(data: &DesignData, options: &DesignOptions) -> Result<DesignOutcom
         remainder_test(&x1s, &x0s, &u0s, &dr).map_err(|e| DesignError::Data(e.to_string()))?;
     // lambda_max(R R') of the true remainder (the model's A, B), in the same units
     let r_si = true_remainder(&data.x1, &data.x0, &data.u0, &data.a, &data.b);
-    let r = scaled(&r_si, &sx);
-    remainder.true_remainder = Some(lambda_max(r.rows, &gram(&r)));
+    remainder.set_true_remainder(&scaled(&r_si, &sx), &dr);
     let closed_loop_eigenvalues = k.map(|k| {
         let a: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| data.a.get(i, j)));
         let b: [[f64; 2]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| data.b.get(i, j)));
@@ -443,6 +449,7 @@ pub fn to_json(o: &DesignOutcome, data: &DesignData) -> serde_json::Value {
             "verdict": o.remainder.verdict.to_string(),
             "smallest_scaling": o.remainder.smallest_scaling.to_string(),
             "true_lambda_max": o.remainder.true_remainder,
+            "true_bound_margin": o.remainder.true_bound_margin,
         },
         "closed_loop_eigenvalues": eig,
         "check_failures": o.check_failures,

@@ -126,9 +126,27 @@ pub struct RemainderTest {
     /// lambda_max(R R') with R = X1 - A X0 - B U0 for the analytic A, B
     /// (simulation only).
     pub true_remainder: Option<f64>,
+    /// lambda_min(DR DR' - R R') for that true R (simulation only):
+    /// negative means the true remainder is outside the assumed set, which
+    /// the data alone cannot always detect.
+    pub true_bound_margin: Option<f64>,
 }
 
 impl RemainderTest {
+    /// Sets the true remainder's figures (simulation only).
+    pub fn set_true_remainder(&mut self, r: &Matrix, dr: &Matrix) {
+        let (rr, m) = (gram(r), gram(dr));
+        self.true_remainder = Some(lambda_max(r.rows, &rr));
+        let diff: Vec<f64> = m.iter().zip(&rr).map(|(a, b)| a - b).collect();
+        self.true_bound_margin = sym_eigen(r.rows, &diff).0.first().copied();
+    }
+
+    /// The true remainder is known and lies outside the assumed set (beyond
+    /// the test's tolerance).
+    pub fn true_remainder_outside(&self) -> bool {
+        self.true_bound_margin.is_some_and(|m| m < -self.tolerance)
+    }
+
     /// Human-readable lines.
     pub fn describe(&self) -> String {
         let mut s = format!(
@@ -149,6 +167,16 @@ impl RemainderTest {
         if let Some(t) = self.true_remainder {
             s.push_str(&format!(
                 "true lambda_max(R R') (analytic A, B) = {t:.6e}\n"
+            ));
+        }
+        if let Some(m) = self.true_bound_margin {
+            s.push_str(&format!(
+                "true R R' <= DR DR' (analytic A, B): {} (lambda_min(DR DR' - R R') = {m:.3e})\n",
+                if m < -self.tolerance {
+                    "NO, the true remainder is outside the assumed set"
+                } else {
+                    "yes"
+                }
             ));
         }
         if self.complement_dim == 0 {
@@ -457,6 +485,7 @@ pub fn remainder_test(
         complement_dim: x1.cols.saturating_sub(rank),
         samples: x1.cols,
         true_remainder: None,
+        true_bound_margin: None,
     })
 }
 
@@ -534,7 +563,7 @@ pub fn remainder_test_design(
 ) -> Result<RemainderTest, RemainderError> {
     let mut t = remainder_test(&data.x1, &data.x0, &data.u0, dr)?;
     let r = true_remainder(&data.x1, &data.x0, &data.u0, &data.a, &data.b);
-    t.true_remainder = Some(lambda_max(r.rows, &gram(&r)));
+    t.set_true_remainder(&r, dr);
     Ok(t)
 }
 

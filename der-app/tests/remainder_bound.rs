@@ -205,3 +205,42 @@ fn default_experiment_falsifies_the_papers_unit_bound() {
     assert_eq!(certification(true, &ok), Certification::Certified);
     assert_eq!(certification(false, &ok), Certification::NotCertified);
 }
+
+/// A remainder in the row space of [X0; U0] (R = G X0) is invisible to the
+/// data (X1 Pi X1' does not see it): the test says consistent, and only the
+/// simulation's true R shows that the assumed set is wrong.
+#[test]
+fn a_remainder_the_data_cannot_see_is_reported_from_the_true_r() {
+    let s = synthetic(11, 40, 0.0, 0.0);
+    let mut rng = ChaCha8Rng::seed_from_u64(12);
+    let mut g = random(&mut rng, 3, 3, 50.0);
+    for j in 0..3 {
+        g.set(2, j, 0.0);
+    }
+    // X1 = A X0 + B U0 + G X0: the same data as the plant (A + G, B).
+    let zero = Matrix::zeros(3, 40);
+    let gx0 = true_remainder(
+        &zero,
+        &s.x0,
+        &Matrix::zeros(2, 40),
+        &g,
+        &Matrix::zeros(3, 2),
+    );
+    let mut x1 = s.x1.clone();
+    for i in 0..3 {
+        for j in 0..40 {
+            x1.set(i, j, s.x1.get(i, j) - gx0.get(i, j));
+        }
+    }
+    let dr = paper_dr(1.0);
+    let mut t = remainder_test(&x1, &s.x0, &s.u0, &dr).expect("test");
+    assert_eq!(t.verdict, Verdict::Consistent, "{t:?}");
+    let r = true_remainder(&x1, &s.x0, &s.u0, &s.a, &s.b);
+    t.set_true_remainder(&r, &dr);
+    assert!(t.true_remainder_outside(), "{t:?}");
+    assert!(
+        t.describe().contains("NO, the true remainder is outside"),
+        "{}",
+        t.describe()
+    );
+}
