@@ -82,6 +82,73 @@ fn column(line: &str, at: usize) -> usize {
     line[..at].chars().count() + 1
 }
 
+/// [`parse_line`] of an ASCII line, byte by byte (columns are byte offsets + 1).
+fn parse_ascii_line(
+    line: &str,
+    line_no: usize,
+    path: &str,
+    out: &mut Vec<f64>,
+) -> Result<usize, DataError> {
+    let bytes = line.as_bytes();
+    let n = bytes.len();
+    let mut count = 0;
+    let mut expect_entry = true;
+    let mut had_comma = false;
+    let mut k = 0;
+    while k < n {
+        let c = bytes[k];
+        if c == b',' || c == b';' {
+            if expect_entry {
+                return Err(DataError::EmptyEntry {
+                    path: path.into(),
+                    line: line_no,
+                    col: k + 1,
+                });
+            }
+            expect_entry = true;
+            had_comma = true;
+            k += 1;
+        } else if c.is_ascii_whitespace() || c == 0x0b {
+            k += 1;
+        } else {
+            let start = k;
+            while k < n {
+                let d = bytes[k];
+                if d == b',' || d == b';' || d.is_ascii_whitespace() || d == 0x0b {
+                    break;
+                }
+                k += 1;
+            }
+            let text = &line[start..k];
+            let v: f64 = text.parse().map_err(|_| DataError::NotANumber {
+                path: path.into(),
+                line: line_no,
+                col: start + 1,
+                text: text.to_string(),
+            })?;
+            if !v.is_finite() {
+                return Err(DataError::NotFinite {
+                    path: path.into(),
+                    line: line_no,
+                    col: start + 1,
+                    text: text.to_string(),
+                });
+            }
+            out.push(v);
+            count += 1;
+            expect_entry = false;
+        }
+    }
+    if had_comma && expect_entry {
+        return Err(DataError::EmptyEntry {
+            path: path.into(),
+            line: line_no,
+            col: n + 1,
+        });
+    }
+    Ok(count)
+}
+
 /// Appends the entries of one line to `out`; returns how many there were.
 fn parse_line(
     line: &str,
@@ -89,6 +156,9 @@ fn parse_line(
     path: &str,
     out: &mut Vec<f64>,
 ) -> Result<usize, DataError> {
+    if line.is_ascii() {
+        return parse_ascii_line(line, line_no, path, out);
+    }
     let mut count = 0;
     let mut expect_entry = true; // after a comma (or at the start)
     let mut had_comma = false;
@@ -297,8 +367,77 @@ pub fn load_matrix(name: &str, path: &Path) -> Result<Mat<f64>, DataError> {
     }
 }
 
+/// What one `--data` argument gave.
+enum Loaded {
+    One(String, String, Result<Mat<f64>, DataError>),
+    Many(String, Result<JsonData, DataError>),
+    Bad(String),
+}
+
+fn load_arg(arg: &str) -> Loaded {
+    match arg.split_once('=') {
+        Some((name, path)) if !name.is_empty() && !path.is_empty() => Loaded::One(
+            name.to_string(),
+            path.to_string(),
+            load_matrix(name, Path::new(path)),
+        ),
+        Some(_) => Loaded::Bad(arg.to_string()),
+        None => {
+            let path = Path::new(arg);
+            if !is_json(path) {
+                return Loaded::Bad(arg.to_string());
+            }
+            Loaded::Many(
+                arg.to_string(),
+                read(path).and_then(|s| parse_json(&s, arg)),
+            )
+        }
+    }
+}
+
+/// Total bytes above which the files are read on several threads.
+const PARALLEL_BYTES: u64 = 1 << 20;
+
+/// [`load_arg`] of every argument, in order; on several threads (one per
+/// file, at most the available cores) when the files are big.
+fn load_all(args: &[String]) -> Vec<Loaded> {
+    let bytes: u64 = args
+        .iter()
+        .filter_map(|a| {
+            let p = a.split_once('=').map_or(a.as_str(), |(_, p)| p);
+            std::fs::metadata(p).ok().map(|m| m.len())
+        })
+        .sum();
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    if args.len() < 2 || threads < 2 || bytes < PARALLEL_BYTES {
+        return args.iter().map(|a| load_arg(a)).collect();
+    }
+    let mut out = Vec::with_capacity(args.len());
+    for chunk in args.chunks(threads) {
+        std::thread::scope(|s| {
+            let handles: Vec<_> = chunk
+                .iter()
+                .map(|a| (a, s.spawn(move || load_arg(a))))
+                .collect();
+            for (a, h) in handles {
+                out.push(h.join().unwrap_or_else(|_| {
+                    Loaded::Many(
+                        a.clone(),
+                        Err(DataError::Io {
+                            path: a.clone(),
+                            message: "the reader thread failed".into(),
+                        }),
+                    )
+                }));
+            }
+        });
+    }
+    out
+}
+
 /// Loads the `--data` arguments: `NAME=PATH` (one matrix) or `PATH.json`
-/// (every matrix of a JSON object). A name given twice is an error.
+/// (every matrix of a JSON object). A name given twice is an error. Big
+/// files are read in parallel; errors come in the order of the arguments.
 pub fn load_data_args(args: &[String]) -> Result<BTreeMap<String, Mat<f64>>, Vec<DataError>> {
     let mut out: BTreeMap<String, (Mat<f64>, String)> = BTreeMap::new();
     let mut errs = Vec::new();
@@ -313,34 +452,17 @@ pub fn load_data_args(args: &[String]) -> Result<BTreeMap<String, Mat<f64>>, Vec
             out.insert(name, (m, from));
         }
     };
-    for arg in args {
-        match arg.split_once('=') {
-            Some((name, path)) if !name.is_empty() && !path.is_empty() => {
-                match load_matrix(name, Path::new(path)) {
-                    Ok(m) => insert(name.to_string(), m, path.to_string(), &mut errs),
-                    Err(e) => errs.push(e),
+    for loaded in load_all(args) {
+        match loaded {
+            Loaded::One(name, path, Ok(m)) => insert(name, m, path, &mut errs),
+            Loaded::One(_, _, Err(e)) | Loaded::Many(_, Err(e)) => errs.push(e),
+            Loaded::Bad(arg) => errs.push(DataError::BadArgument { arg }),
+            Loaded::Many(arg, Ok(JsonData::Named(map))) => {
+                for (k, m) in map {
+                    insert(k, m, arg.clone(), &mut errs);
                 }
             }
-            Some(_) => errs.push(DataError::BadArgument { arg: arg.clone() }),
-            None => {
-                let path = Path::new(arg);
-                if !is_json(path) {
-                    errs.push(DataError::BadArgument { arg: arg.clone() });
-                    continue;
-                }
-                let parsed = read(path).and_then(|s| parse_json(&s, arg));
-                match parsed {
-                    Ok(JsonData::Named(map)) => {
-                        for (k, m) in map {
-                            insert(k, m, arg.clone(), &mut errs);
-                        }
-                    }
-                    Ok(JsonData::Single(_)) => {
-                        errs.push(DataError::BadArgument { arg: arg.clone() })
-                    }
-                    Err(e) => errs.push(e),
-                }
-            }
+            Loaded::Many(arg, Ok(JsonData::Single(_))) => errs.push(DataError::BadArgument { arg }),
         }
     }
     if errs.is_empty() {

@@ -637,7 +637,7 @@ pub fn row_space_basis(wt: &Mat<f64>) -> Option<Mat<f64>> {
 }
 
 /// Rows of `W'` per chunk of the tall-skinny QR.
-const CHUNK: usize = 2048;
+const CHUNK: usize = 4096;
 
 /// [`row_space_basis`] of `W' = [W_1; W_2; ...]'`, from the factors (each
 /// `p_i x T`) without forming `W'`. In O(T p^2) work:
@@ -724,5 +724,15 @@ pub fn row_space_basis_of(ws: &[&Mat<f64>]) -> Option<Mat<f64>> {
             linv_t[(i, c)] = acc / l[(i, i)];
         }
     }
-    Some(&b * &linv_t)
+    // b <- b * L'^-1, in place row by row (no second T x r matrix).
+    let mut buf = vec![0.0; r];
+    for j in 0..t {
+        for (c, out) in buf.iter_mut().enumerate() {
+            *out = (0..=c).map(|m| b[(j, m)] * linv_t[(m, c)]).sum();
+        }
+        for (c, v) in buf.iter().enumerate() {
+            b[(j, c)] = *v;
+        }
+    }
+    Some(b)
 }
