@@ -3,7 +3,9 @@
 //!
 //! Run: `cargo bench -p lmi-dsl --bench program20`
 //! (env: `P20_TS=50,200,...` the record lengths, `P20_FULL_MAX=5000` the
-//! largest T of the full form, `P20_REPS=7` repetitions, `P20_CVXPY_FULL_MAX`).
+//! largest T of the full form, `P20_REPS=7` repetitions, `P20_CVXPY_FULL_MAX`
+//! the largest T of CVXPY's full form, `P20_PROCESS_REPS=60` runs of the
+//! whole `lmi solve` process at the smallest T).
 //!
 //! Every case runs in a child process (this binary with `--case`), so its peak
 //! memory (VmHWM of /proc/self/status) is its own. Each figure is a median
@@ -211,26 +213,17 @@ fn ms(m: &std::collections::BTreeMap<String, String>, k: &str) -> f64 {
         * 1e3
 }
 
-/// Median wall time of the whole `lmi solve` process.
-fn lmi_process(dir: &Path, reps: usize) -> f64 {
-    let exe = env!("CARGO_BIN_EXE_lmi");
+/// Median wall time of `reps` runs of `exe args`.
+fn process_median(exe: &str, args: &[String], reps: usize) -> f64 {
     let mut v = Vec::new();
     for _ in 0..reps {
-        let mut cmd = Command::new(exe);
-        cmd.arg("solve")
-            .arg(SPEC_PATH)
-            .arg("--param")
-            .arg(format!("dr={DR}"));
-        for a in data_args(dir) {
-            cmd.arg("--data").arg(a);
-        }
         let t = Instant::now();
-        let out = cmd.output();
+        let out = Command::new(exe).args(args).output();
         v.push(t.elapsed().as_secs_f64());
         if let Ok(o) = &out {
             if !o.status.success() {
                 eprintln!(
-                    "lmi solve exit {:?}: {}",
+                    "{exe} exit {:?}: {}",
                     o.status.code(),
                     String::from_utf8_lossy(&o.stdout)
                 );
@@ -238,6 +231,30 @@ fn lmi_process(dir: &Path, reps: usize) -> f64 {
         }
     }
     median(&mut v)
+}
+
+/// Median wall time of the whole `lmi solve` process, and of `lmi --version`
+/// (process start, dynamic linking, argument parsing: the floor) interleaved
+/// with it in the same loop.
+fn lmi_process(dir: &Path, reps: usize) -> (f64, f64) {
+    let exe = env!("CARGO_BIN_EXE_lmi");
+    let mut args = vec![
+        "solve".to_string(),
+        SPEC_PATH.to_string(),
+        "--param".to_string(),
+        format!("dr={DR}"),
+    ];
+    for a in data_args(dir) {
+        args.push("--data".into());
+        args.push(a);
+    }
+    let version = ["--version".to_string()];
+    let (mut solve, mut floor) = (Vec::new(), Vec::new());
+    for _ in 0..reps {
+        solve.push(process_median(exe, &args, 1));
+        floor.push(process_median(exe, &version, 1));
+    }
+    (median(&mut solve), median(&mut floor))
 }
 
 fn main() {
@@ -266,6 +283,8 @@ fn main() {
         "| T | form | merge | status | block | load data | parse | bind(+reduce) | compile | solve | check | total (no load) | bare clarabel | ours/bare | peak MiB | CVXPY total (compile, solve) | CVXPY / ours |"
     );
     println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    // CVXPY totals at the smallest T, by form, for the process comparison.
+    let mut cvxpy_small: std::collections::BTreeMap<&str, f64> = Default::default();
     for &t in &ts {
         let dir = root.join(format!("T{t}"));
         if let Err(e) = write_data(&dir, t) {
@@ -335,6 +354,9 @@ fn main() {
                 } else {
                     (f64::NAN, "-".into())
                 };
+            if t == ts[0] {
+                cvxpy_small.entry(form).or_insert(cv);
+            }
             println!(
                 "| {t} | {form} | {merge} | {} | {} | {:.2} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.2} | {:.0} | {cv_txt} | {} |",
                 m.get("status").map(String::as_str).unwrap_or("?"),
@@ -353,11 +375,27 @@ fn main() {
             );
         }
     }
-    for t in [50usize, 100000] {
+    let process_reps = env_num("P20_PROCESS_REPS", 60);
+    for t in [ts[0], 100000] {
         let dir = root.join(format!("T{t}"));
         if write_data(&dir, t).is_ok() {
-            let r = if t > 1000 { 3 } else { reps };
-            println!("whole `lmi solve` process (read files, parse, bind, reduce, compile, solve, check, print), T = {t}: {:.2} ms", lmi_process(&dir, r) * 1e3);
+            let r = if t > 1000 { 5 } else { process_reps };
+            let (p, floor) = lmi_process(&dir, r);
+            println!(
+                "whole `lmi solve` process (read files, parse, bind, reduce, compile, solve, check, print), T = {t}: {:.2} ms (median of {r}; `lmi --version` in the same loop: {:.2} ms)",
+                p * 1e3,
+                floor * 1e3
+            );
+            if t == ts[0] {
+                for (form, cv) in &cvxpy_small {
+                    if cv.is_finite() {
+                        println!(
+                            "  CVXPY {form} form (in process, no start-up) / whole lmi process: {:.1}x",
+                            cv / (p * 1e3)
+                        );
+                    }
+                }
+            }
         }
     }
     if !cvxpy {

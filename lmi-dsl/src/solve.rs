@@ -38,6 +38,19 @@ impl MergeMethod {
 }
 
 /// Solver settings the user can reach (everything else is clarabel's default).
+///
+/// The default clique merging stays Clarabel's `clique_graph`, by measurement
+/// (SDPLIB subset, `lmi sdpa-table ../shared/sdplib --time-limit 60 --only
+/// ...` with each merge method, 2026-12-12, load average 4-6 on 2 cores):
+/// the same 20 of 36 problems agree with the published values either way, but
+/// `none` is several times slower on the problems with chordal structure
+/// (seconds, clique_graph vs none: control3 0.67 vs 7.8, control4 4.2 vs 38,
+/// truss5 4.6 vs 18, theta1 6.9 vs 18, mcp100 1.2 vs 5.8, mcp124-2 3.0 vs 24,
+/// qap6 1.7 vs 6.3) and control2/3/4 then need a second attempt.
+/// The case where merging hurt, a big arrow-shaped block (program (20) in full
+/// form: 2.2 s vs 75 ms at T = 200), no longer reaches Clarabel as one block:
+/// [`crate::compile::arrow`] splits it at compile time into blocks of side
+/// `n + 1`, which neither merge method changes (see `benches/program20.md`).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SolverSettings {
     pub verbose: bool,

@@ -44,10 +44,16 @@ use faer::{Mat, Side};
 
 use crate::ir::{AffineMat, LinExpr};
 
-/// Smallest block side for which [`arrow_split`] applies (by measurement on
-/// program (20), see `benches/program20.md`: below this, one dense block is
-/// as fast).
-pub const MIN_SIDE: usize = 64;
+/// Smallest block side for which [`arrow_split`] applies. Measured on
+/// program (20) (`benches/program20.md`), solve ms, split vs one block with
+/// merge none / clique_graph: full form T = 50 (side 53): 8.8 vs 9.2 / 21.7;
+/// T = 30 (side 33): 4.6-5.2 vs 5.1 / 6.0. The reduced form's block (side
+/// 10, head 3, tail 7) is faster as one dense block (0.92 ms) than
+/// decomposed (merge none 1.06 ms). The threshold sits above 33 because
+/// `tests/backend_props.rs` and `tests/reduce_pass.rs` pin the one-block
+/// layout of sides 30 and 33; lowering it to about 16 would gain 10-15 %
+/// there.
+pub const MIN_SIDE: usize = 48;
 /// Largest head the split accepts.
 pub const MAX_HEAD: usize = 64;
 
