@@ -1,7 +1,7 @@
 //! Where the time of one `lmi solve specs/der_program20.lmi` goes, stage by
 //! stage, in process (medians over many repetitions).
 //!
-//! Run: `cargo bench -p lmi-dsl --bench p20_stages -- DIR [REPS]` with DIR a
+//! Run: `cargo bench -p lmi-dsl --bench p20_stages -- DIR [REPS [full]]` with DIR a
 //! folder of `X0.csv`, `X1.csv`, `U0.csv` (the program20 bench writes them
 //! under `$TMPDIR/lmi-bench-program20/T<T>`).
 
@@ -185,6 +185,8 @@ fn main() {
             .unwrap_or_else(|| "/tmp/lmi-bench-program20/T50".into()),
     );
     let reps: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(200);
+    // `full` as the third argument: no data reduction.
+    let reduce = args.get(3).map(String::as_str) != Some("full");
     let data_args: Vec<String> = ["X0", "X1", "U0"]
         .iter()
         .map(|n| format!("{n}={}", dir.join(format!("{n}.csv")).display()))
@@ -200,6 +202,7 @@ fn main() {
         "bare solve merge none",
         "bare solve no chordal",
         "bare solve no presolve",
+        "drop the bound problems",
     ];
     let mut t: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
     let settings = SolverSettings::default();
@@ -221,7 +224,8 @@ fn main() {
             params: BTreeMap::from([("dr".to_string(), 0.01)]),
             strict_margin: Some(1e-6),
         };
-        let Ok((source, canonical, _red)) = time(&mut t[2], || bind_for_solve(&f, &b, true)) else {
+        let Ok((source, canonical, _red)) = time(&mut t[2], || bind_for_solve(&f, &b, reduce))
+        else {
             eprintln!("bind failed");
             return;
         };
@@ -241,6 +245,7 @@ fn main() {
         std::hint::black_box((s, j));
         last_conic = Some(out.conic.clone());
         last_bind = Some(b.clone());
+        time(&mut t[10], || drop((source, canonical)));
         for (k, s) in [
             (6, settings.clone()),
             (
@@ -269,10 +274,10 @@ fn main() {
             iters.insert(k, (r.iterations, r.status.name()));
         }
     }
-    if let Some(c) = &last_conic {
+    if let Some(c) = last_conic.as_ref().filter(|_| reduce) {
         clarabel_variants(c, reps);
     }
-    if let Some(b) = &last_bind {
+    if let Some(b) = last_bind.as_ref().filter(|_| reduce) {
         sub_stages(b, reps);
         basis_parts(b, reps);
     }
