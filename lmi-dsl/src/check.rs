@@ -161,6 +161,12 @@ pub fn check_primal(source: &Problem, x: &[f64], tol: &CheckTolerances) -> Vec<C
         .iter()
         .enumerate()
         .map(|(index, c)| {
+            let psd = matches!(c.kind, ConstraintKind::PsdLe | ConstraintKind::PsdGe);
+            if psd && c.expr.rows() >= crate::compile::arrow::MIN_SIDE {
+                if let Some(chk) = check_arrow(index, c, x, tol) {
+                    return chk;
+                }
+            }
             let v = c.expr.eval(x);
             let scale = max_abs(&v);
             let tolerance = tol.primal * (1.0 + scale);
@@ -222,6 +228,35 @@ pub fn check_primal(source: &Problem, x: &[f64], tol: &CheckTolerances) -> Vec<C
             }
         })
         .collect()
+}
+
+/// The check of a big arrow-shaped LMI through
+/// [`crate::compile::arrow::arrow_eigen_range`] (no dense matrix of its side).
+fn check_arrow(
+    index: usize,
+    c: &crate::ir::Constraint,
+    x: &[f64],
+    tol: &CheckTolerances,
+) -> Option<ConstraintCheck> {
+    let (lo, hi, scale) = crate::compile::arrow::arrow_eigen_range(&c.expr, x, 2000)?;
+    let tolerance = tol.primal * (1.0 + scale);
+    let (measure, value, slack) = if c.kind == ConstraintKind::PsdLe {
+        ("max eigenvalue", hi, -hi - c.margin)
+    } else {
+        ("min eigenvalue", lo, lo - c.margin)
+    };
+    Some(ConstraintCheck {
+        index,
+        text: c.origin.text.clone(),
+        span: c.origin.span,
+        kind: c.kind.label(),
+        measure,
+        value,
+        margin: c.margin,
+        slack,
+        tolerance,
+        passed: slack >= -tolerance,
+    })
 }
 
 /// Smallest "membership value" of `v` in `cone` (>= 0 means inside): the least

@@ -159,6 +159,19 @@ fn nesting_and_size_limits() {
         &[],
     );
     assert_has(&e, &["1000000000000", "more than the supported"]);
+    // A dense 20000 x 20000 product in an LMI is refused before it is built
+    // (a sparse block of the same side, such as x * eye(n), is accepted:
+    // fuzz regression huge_eye.lmi).
+    let t = 20_000;
+    let e = bind_error(
+        "dim T\ndata X : 3 x T\nvar x : scalar\nsubject to\n  x * (X' * X) >= 0\n",
+        &[("X", Mat::from_fn(3, t, |i, j| (i + j) as f64))],
+        &[],
+    );
+    assert_has(
+        &e,
+        &["t.lmi:5:", "may have more than 50000000 nonzero entries"],
+    );
 }
 
 // ------------------------------------------------------------- data errors

@@ -33,10 +33,9 @@ const EXPECTED: &[(&str, &str)] = &[
         "spec/huge_sym.lmi",
         "scalar unknowns, more than the supported",
     ),
-    (
-        "spec/huge_eye.lmi",
-        "semidefinite constraints up to this one",
-    ),
+    // spec/huge_eye.lmi (`x * eye(900000) >= 0`) binds and compiles in a
+    // bounded run since the PSD limit counts structural nonzeros (it is
+    // diagonal, compiled as 900000 blocks of side 1).
     ("spec/huge_literal.lmi", "dimension too large"),
     ("sdpa/huge_m.dat-s", "m = 100000000000000 but only"),
     ("sdpa/huge_block_count.dat-s", "blocks declared but only"),

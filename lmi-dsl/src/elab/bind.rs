@@ -19,7 +19,9 @@ use std::collections::BTreeMap;
 pub const MAX_SIZE: i64 = 1_000_000;
 /// Most scalar unknowns accepted in a bound problem.
 pub const MAX_UNKNOWNS: usize = 10_000_000;
-/// Most entries accepted in the upper triangles of all semidefinite constraints.
+/// Most entries accepted in the upper triangles of all semidefinite
+/// constraints, counted by a structural bound on their nonzeros before they
+/// are built (see `Binder::nonzero_bound`).
 pub const MAX_PSD_ROWS: usize = 50_000_000;
 
 /// Run-time inputs: data matrices and parameter overrides, by name.
@@ -478,14 +480,19 @@ impl Binder<'_> {
         let mut psd_rows = 0usize;
         for c in &spec.constraints {
             if matches!(c.kind, TConstraintKind::PsdLe | TConstraintKind::PsdGe) {
-                if let Ok(n) = self.eval_dim(&c.lhs.shape.rows, c.span) {
-                    psd_rows = psd_rows.saturating_add(n.saturating_mul(n + 1) / 2);
-                }
+                // A bound on the structural nonzeros of the constraint's
+                // matrix, before anything of that size is built (a big
+                // arrow-shaped block such as [M, Y'; Y, -lambda I_T] is sparse
+                // and compiled in small blocks; a dense T x T product is not).
+                let nnz = self
+                    .nonzero_bound(&c.lhs)
+                    .saturating_add(self.nonzero_bound(&c.rhs));
+                psd_rows = psd_rows.saturating_add(nnz.div_ceil(2));
                 if psd_rows > MAX_PSD_ROWS {
                     errs.push(BindError::Eval {
                         at: spec.at(c.span),
                         message: format!(
-                            "the semidefinite constraints up to this one have more than {MAX_PSD_ROWS} entries in their upper triangles"
+                            "the semidefinite constraints up to this one may have more than {MAX_PSD_ROWS} nonzero entries in their upper triangles"
                         ),
                     });
                     return errs;
@@ -549,6 +556,46 @@ impl Binder<'_> {
             }
         }
         errs
+    }
+
+    /// An upper bound on the structurally nonzero entries of `t` once
+    /// lowered (saturating; the full size where a dim cannot be evaluated).
+    fn nonzero_bound(&self, t: &TExpr) -> usize {
+        let (r, c) = self
+            .eval_shape(&t.shape, t.span)
+            .unwrap_or((usize::MAX, usize::MAX));
+        let full = r.saturating_mul(c);
+        let bound = match &t.kind {
+            TKind::Num(_) | TKind::Param(_) | TKind::DimValue(_) => 1,
+            TKind::Data(_) | TKind::Uncertain(_) | TKind::Literal(_) => full,
+            TKind::Var(_) => full,
+            TKind::Identity => r.min(c),
+            TKind::Zeros => 0,
+            TKind::Add(a, b) | TKind::Sub(a, b) => {
+                self.nonzero_bound(a).saturating_add(self.nonzero_bound(b))
+            }
+            TKind::Neg(a) | TKind::Transpose(a) | TKind::Div(a, _) => self.nonzero_bound(a),
+            TKind::Scale(a, b) => {
+                // one side is 1 x 1
+                self.nonzero_bound(a).max(self.nonzero_bound(b))
+            }
+            TKind::He(a) => self.nonzero_bound(a).saturating_mul(2),
+            TKind::MatMul(a, b) => {
+                let (na, nb) = (self.nonzero_bound(a), self.nonzero_bound(b));
+                let (ra, _) = self.eval_shape(&a.shape, a.span).unwrap_or((r, 0));
+                let (_, cb) = self.eval_shape(&b.shape, b.span).unwrap_or((0, c));
+                // each nonzero of a meets at most one row of b, each of b
+                // at most one column of a
+                na.saturating_mul(cb).min(nb.saturating_mul(ra))
+            }
+            TKind::Trace(_) => 1,
+            TKind::Inv(_) | TKind::Broadcast(_) => full,
+            TKind::Block(rows) => rows
+                .iter()
+                .flatten()
+                .fold(0usize, |acc, x| acc.saturating_add(self.nonzero_bound(x))),
+        };
+        bound.min(full)
     }
 
     fn eval_err(&self, t: &TExpr, e: impl std::fmt::Display) -> BindError {

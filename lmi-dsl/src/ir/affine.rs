@@ -316,15 +316,13 @@ impl AffineMat {
         if e.is_constant() {
             return Ok(self.scale(e.constant));
         }
-        let Some(c) = self.as_constant() else {
+        if !self.is_constant() {
             return Err(IrError::Bilinear);
-        };
+        }
         let mut out = AffineMat::zeros(self.rows, self.cols);
-        for j in 0..c.ncols() {
-            for i in 0..c.nrows() {
-                if c[(i, j)] != 0.0 {
-                    out.set(i, j, e.scaled(c[(i, j)]));
-                }
+        for (&(i, j), x) in &self.entries {
+            if x.constant != 0.0 {
+                out.set(i, j, e.scaled(x.constant));
             }
         }
         Ok(out)
