@@ -210,24 +210,39 @@ pub fn check_primal(source: &Problem, x: &[f64], tol: &CheckTolerances) -> Vec<C
             } else {
                 slack
             };
-            ConstraintCheck {
-                index,
-                text: c.origin.text.clone(),
-                span: c.origin.span,
-                kind: c.kind.label(),
-                measure,
-                value,
-                margin: if c.kind == ConstraintKind::Eq {
-                    0.0
-                } else {
-                    c.margin
-                },
-                slack,
-                tolerance,
-                passed: slack >= -tolerance, // false for NaN
-            }
+            ConstraintCheck::of(index, c, measure, value, slack, tolerance)
         })
         .collect()
+}
+
+impl ConstraintCheck {
+    /// The check of constraint `index` with its measure, value, slack and
+    /// tolerance (passed when the slack is at least `-tolerance`, never for NaN).
+    fn of(
+        index: usize,
+        c: &crate::ir::Constraint,
+        measure: &'static str,
+        value: f64,
+        slack: f64,
+        tolerance: f64,
+    ) -> Self {
+        ConstraintCheck {
+            index,
+            text: c.origin.text.clone(),
+            span: c.origin.span,
+            kind: c.kind.label(),
+            measure,
+            value,
+            margin: if c.kind == ConstraintKind::Eq {
+                0.0
+            } else {
+                c.margin
+            },
+            slack,
+            tolerance,
+            passed: slack >= -tolerance,
+        }
+    }
 }
 
 /// The check of a big arrow-shaped LMI through
@@ -245,18 +260,9 @@ fn check_arrow(
     } else {
         ("min eigenvalue", lo, lo - c.margin)
     };
-    Some(ConstraintCheck {
-        index,
-        text: c.origin.text.clone(),
-        span: c.origin.span,
-        kind: c.kind.label(),
-        measure,
-        value,
-        margin: c.margin,
-        slack,
-        tolerance,
-        passed: slack >= -tolerance,
-    })
+    Some(ConstraintCheck::of(
+        index, c, measure, value, slack, tolerance,
+    ))
 }
 
 /// Smallest "membership value" of `v` in `cone` (>= 0 means inside): the least

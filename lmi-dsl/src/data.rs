@@ -82,6 +82,25 @@ fn column(line: &str, at: usize) -> usize {
     line[..at].chars().count() + 1
 }
 
+/// One entry: a finite number, else the error at its line and column.
+fn parse_entry(text: &str, path: &str, line: usize, col: usize) -> Result<f64, DataError> {
+    let v: f64 = text.parse().map_err(|_| DataError::NotANumber {
+        path: path.into(),
+        line,
+        col,
+        text: text.to_string(),
+    })?;
+    if !v.is_finite() {
+        return Err(DataError::NotFinite {
+            path: path.into(),
+            line,
+            col,
+            text: text.to_string(),
+        });
+    }
+    Ok(v)
+}
+
 /// [`parse_line`] of an ASCII line, byte by byte (columns are byte offsets + 1).
 fn parse_ascii_line(
     line: &str,
@@ -119,22 +138,7 @@ fn parse_ascii_line(
                 }
                 k += 1;
             }
-            let text = &line[start..k];
-            let v: f64 = text.parse().map_err(|_| DataError::NotANumber {
-                path: path.into(),
-                line: line_no,
-                col: start + 1,
-                text: text.to_string(),
-            })?;
-            if !v.is_finite() {
-                return Err(DataError::NotFinite {
-                    path: path.into(),
-                    line: line_no,
-                    col: start + 1,
-                    text: text.to_string(),
-                });
-            }
-            out.push(v);
+            out.push(parse_entry(&line[start..k], path, line_no, start + 1)?);
             count += 1;
             expect_entry = false;
         }
@@ -184,22 +188,12 @@ fn parse_line(
                 }
                 chars.next();
             }
-            let text = &line[at..end];
-            let v: f64 = text.parse().map_err(|_| DataError::NotANumber {
-                path: path.into(),
-                line: line_no,
-                col: column(line, at),
-                text: text.to_string(),
-            })?;
-            if !v.is_finite() {
-                return Err(DataError::NotFinite {
-                    path: path.into(),
-                    line: line_no,
-                    col: column(line, at),
-                    text: text.to_string(),
-                });
-            }
-            out.push(v);
+            out.push(parse_entry(
+                &line[at..end],
+                path,
+                line_no,
+                column(line, at),
+            )?);
             count += 1;
             expect_entry = false;
         }
