@@ -2,14 +2,9 @@
 //! re-designed comparison table and the current figures of each change;
 //! a bad `--change` is an error naming it.
 
-use std::process::{Command, Output};
+mod cli_support;
 
-fn der(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_der"))
-        .args(args)
-        .output()
-        .expect("runs the der binary")
-}
+use cli_support::{assert_report, der};
 
 #[test]
 fn adapt_writes_its_report_and_figures() {
@@ -29,25 +24,22 @@ fn adapt_writes_its_report_and_figures() {
         text.contains("re-designed K") && text.contains("fixed K0"),
         "{text}"
     );
-    let report = std::fs::read_to_string(out.join("report.md")).expect("report.md");
-    for needle in [
-        "design time [ms]",
-        "Change: L_g x 2",
-        "Change: v_g sag to 0.85 pu",
-        "adapt_lg_x2.svg",
-        "Bumpless transfer",
-    ] {
-        assert!(report.contains(needle), "{needle}: {report}");
-    }
-    for f in [
-        "adapt_lg_x2.svg",
-        "adapt_lg_x2.png",
-        "adapt_lg_x2_zoom.svg",
-        "adapt_vg_sag_0p85.png",
-    ] {
-        let len = std::fs::metadata(out.join(f)).map(|m| m.len()).unwrap_or(0);
-        assert!(len > 100, "{f}: {len} bytes");
-    }
+    assert_report(
+        &out,
+        &[
+            "design time [ms]",
+            "Change: L_g x 2",
+            "Change: v_g sag to 0.85 pu",
+            "adapt_lg_x2.svg",
+            "Bumpless transfer",
+        ],
+        &[
+            "adapt_lg_x2.svg",
+            "adapt_lg_x2.png",
+            "adapt_lg_x2_zoom.svg",
+            "adapt_vg_sag_0p85.png",
+        ],
+    );
     let r = der(&["adapt", "--out", o, "--change", "weaker"]);
     assert!(!r.status.success());
     assert!(

@@ -2,14 +2,10 @@
 //! errors that name their place.
 
 use std::path::PathBuf;
-use std::process::{Command, Output};
+mod cli_support;
 
-fn der(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_der"))
-        .args(args)
-        .output()
-        .expect("runs the der binary")
-}
+use cli_support::der;
+use std::process::Output;
 
 fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()

@@ -3,19 +3,14 @@
 //! Fig. 12-style figures), the trajectory CSV and the summary with the
 //! real-time factor; a bad gain is an error naming the argument.
 
+mod cli_support;
 mod switched_support;
 
 use der_app::config::Config;
 use der_app::equilibrium;
-use std::process::{Command, Output};
-use switched_support::pole_placement;
 
-fn der(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_der"))
-        .args(args)
-        .output()
-        .expect("runs the der binary")
-}
+use cli_support::{assert_report, der};
+use switched_support::pole_placement;
 
 #[test]
 fn microgrid_command_writes_trajectory_and_summary() {
@@ -69,29 +64,24 @@ fn microgrid_command_writes_trajectory_and_summary() {
     );
     assert!(text.contains("designed at run time"), "{text}");
     assert!(text.contains("verdict"), "{text}");
-    let report = std::fs::read_to_string(out2.join("report.md")).expect("report.md");
-    for needle in [
-        "real-time factor",
-        "RMS error P [W]",
-        "microgrid_der.svg",
-        "microgrid_network.svg",
-        "specs/der_program20_limited.lmi",
-    ] {
-        assert!(report.contains(needle), "{needle}: {report}");
-    }
-    for f in [
-        "microgrid_der.svg",
-        "microgrid_der.png",
-        "microgrid_network.svg",
-        "microgrid_network.png",
-        "trajectory.csv",
-        "summary.txt",
-    ] {
-        let len = std::fs::metadata(out2.join(f))
-            .map(|m| m.len())
-            .unwrap_or(0);
-        assert!(len > 100, "{f}: {len} bytes");
-    }
+    assert_report(
+        &out2,
+        &[
+            "real-time factor",
+            "RMS error P [W]",
+            "microgrid_der.svg",
+            "microgrid_network.svg",
+            "specs/der_program20_limited.lmi",
+        ],
+        &[
+            "microgrid_der.svg",
+            "microgrid_der.png",
+            "microgrid_network.svg",
+            "microgrid_network.png",
+            "trajectory.csv",
+            "summary.txt",
+        ],
+    );
 
     let r = der(&["microgrid", "--config", c, "--out", o, "--k", "1,2;3,4"]);
     assert!(!r.status.success());

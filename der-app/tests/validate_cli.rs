@@ -3,15 +3,10 @@
 
 mod validate_support;
 
-use std::process::Command;
-use validate_support::lqr_gain;
+mod cli_support;
 
-fn der(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_der"))
-        .args(args)
-        .output()
-        .expect("runs der")
-}
+use cli_support::der;
+use validate_support::lqr_gain;
 
 fn tmp(name: &str) -> std::path::PathBuf {
     let d = std::env::temp_dir().join(format!("der-validate-cli-{}-{name}", std::process::id()));
