@@ -153,8 +153,11 @@ fn no_reduce_option_solves_the_full_form() {
 
 proptest! {
     #![proptest_config(ProptestConfig { cases: 24, .. ProptestConfig::default() })]
+    /// T from 8 to 89: from T = 45 the full form's block (side T + 3 >= 48)
+    /// goes through the arrow split of `compile::arrow`, so this also checks
+    /// the split against the reduced program and a dense eigenvalue check.
     #[test]
-    fn reduced_and_full_agree(t in 8usize..36, seed in 0u64..1000, log_dr in -3.0f64..1.5) {
+    fn reduced_and_full_agree(t in 8usize..90, seed in 0u64..1000, log_dr in -3.0f64..1.5) {
         let dr = 10f64.powf(log_dr);
         let program = Program::from_text("p20.lmi", SPEC, 1e-6).expect("spec");
         let params = BTreeMap::from([("dr".to_string(), dr)]);
