@@ -152,6 +152,9 @@ pub struct DesignOutcome {
     pub closed_loop_eigenvalues: Option<[(f64, f64); 3]>,
     /// The units of the design ("SI" or "per unit").
     pub units: String,
+    /// The data reductions lmi-dsl applied (`Y : T rows -> Z_Y : r rows`);
+    /// empty when it solved the full form.
+    pub reductions: Vec<String>,
     pub timings: DesignTimings,
 }
 
@@ -316,6 +319,7 @@ pub fn design(data: &DesignData, options: &DesignOptions) -> Result<DesignOutcom
         } else {
             "SI".into()
         },
+        reductions: solved.reductions.iter().map(|r| r.describe()).collect(),
         timings: DesignTimings {
             front: program.front_seconds(),
             bind: solved.bind_seconds,
@@ -422,6 +426,9 @@ pub fn describe(o: &DesignOutcome) -> String {
         ));
     }
     s.push_str(&format!("verdict: {}\n", o.verdict()));
+    for r in &o.reductions {
+        s.push_str(&format!("data reduction: {r}\n"));
+    }
     let t = &o.timings;
     s.push_str(&format!(
         "times: front {:.2} ms, bind {:.2} ms, compile {:.2} ms, solve {:.2} ms, check {:.2} ms, total {:.2} ms\n",
@@ -438,6 +445,7 @@ pub fn to_json(o: &DesignOutcome, data: &DesignData) -> serde_json::Value {
     serde_json::json!({
         "status": o.status,
         "certified": o.certified,
+        "reductions": o.reductions,
         "lmi_certified": o.lmi_certified,
         "K": o.k.map(|k| k.iter().map(|r| r.to_vec()).collect::<Vec<_>>()),
         "xe": data.equilibrium.xe,

@@ -40,6 +40,8 @@ proptest! {
         // data falsify the bound in practice, so this mostly checks that
         // such a K is never called certified.
         let o = design(&data, &DesignOptions::default()).unwrap();
+        // lmi-dsl's data reduction applies to program (20) (Y : T x 3 -> r x 3).
+        prop_assert_eq!(o.reductions.len(), 1, "{:?}", o.reductions);
         if o.certified {
             prop_assert_eq!(o.model_stable(), Some(true), "certified but eig = {:?}", o.closed_loop_eigenvalues);
         }
