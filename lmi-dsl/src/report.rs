@@ -127,6 +127,22 @@ pub fn to_json(problem: &Problem, out: &Outcome, extra_timings: &[(&str, f64)]) 
     Value::Object(root)
 }
 
+/// PSD block sides with runs of equal sides grouped: `3, 4 x 5000`.
+fn block_sides(sides: &[usize]) -> String {
+    let mut parts: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < sides.len() {
+        let j = sides[i..].iter().take_while(|&&x| x == sides[i]).count();
+        parts.push(if j > 2 {
+            format!("{} x {j}", sides[i])
+        } else {
+            vec![sides[i].to_string(); j].join(", ")
+        });
+        i += j;
+    }
+    parts.join(", ")
+}
+
 fn fmt_matrix(m: &Mat<f64>) -> String {
     let mut s = String::new();
     for i in 0..m.nrows() {
@@ -157,12 +173,12 @@ pub fn summary(problem: &Problem, out: &Outcome, extra_timings: &[(&str, f64)]) 
         s.push_str(&format!("objective: {f:.10e}\n"));
     }
     s.push_str(&format!(
-        "size: {} unknowns, {} rows ({} zero, {} nonneg, PSD blocks {:?}), {} nonzeros\n",
+        "size: {} unknowns, {} rows ({} zero, {} nonneg, PSD blocks [{}]), {} nonzeros\n",
         out.stats.unknowns,
         out.stats.rows,
         out.stats.zero_rows,
         out.stats.nonneg_rows,
-        out.stats.psd_blocks,
+        block_sides(&out.stats.psd_blocks),
         out.stats.nonzeros
     ));
     if !out.report.constraints.is_empty() {
@@ -261,4 +277,14 @@ pub fn summary(problem: &Problem, out: &Outcome, extra_timings: &[(&str, f64)]) 
     times.push(format!("check {:.3} ms", out.timings.check * 1e3));
     s.push_str(&format!("times: {}\n", times.join(", ")));
     s
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn block_sides_group_runs() {
+        assert_eq!(super::block_sides(&[3, 10]), "3, 10");
+        assert_eq!(super::block_sides(&[3, 4, 4, 4, 4, 2, 2]), "3, 4 x 4, 2, 2");
+        assert_eq!(super::block_sides(&[]), "");
+    }
 }
