@@ -18,6 +18,8 @@
 
 // Index loops over small state vectors read like the equations they implement.
 #![allow(clippy::needless_range_loop)]
+// Nothing that depends on user input may panic: no unwrap/expect outside tests.
+#![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
 
 pub mod adapt;
 pub mod cli;
