@@ -1,4 +1,5 @@
-//! Spec text -> parse -> passes -> elaborate -> bind (no data) -> compile.
+//! Spec text -> parse -> passes -> elaborate -> bind (no data) -> compile
+//! -> the primal check at a point.
 //! Any panic, abort, stack overflow or out-of-memory is a bug: bad or
 //! pathological specs must give diagnostics.
 #![no_main]
@@ -17,7 +18,12 @@ fuzz_target!(|data: &[u8]| {
             let _ = lmi_dsl::syntax::print(&front.canonical);
             let b = Bindings::default();
             if let Ok((_, canonical)) = lmi_dsl::program::bind_both(&front, &b) {
-                let _ = lmi_dsl::compile::compile(&canonical);
+                if lmi_dsl::compile::compile(&canonical).is_ok() {
+                    // The a-posteriori check at a point (the arrow-block
+                    // spectrum included) must not panic either.
+                    let x = vec![0.5; canonical.num_unknowns()];
+                    let _ = lmi_dsl::check::check_primal(&canonical, &x, &Default::default());
+                }
             }
         }
         Err((file, diags)) => {
