@@ -37,6 +37,9 @@ const EXPECTED: &[(&str, &str)] = &[
     // bounded run since the PSD limit counts structural nonzeros (it is
     // diagonal, compiled as 900000 blocks of side 1).
     ("spec/huge_literal.lmi", "dimension too large"),
+    // `He(0 * R * N) ... for all R`: the Young pass indexed an empty list
+    // of R terms (found by the spec target, session 2).
+    ("spec/young_cancelled_r.lmi", "cancel out"),
     ("sdpa/huge_m.dat-s", "m = 100000000000000 but only"),
     ("sdpa/huge_block_count.dat-s", "blocks declared but only"),
     ("sdpa/huge_block.dat-s", "at most 10000000 is supported"),

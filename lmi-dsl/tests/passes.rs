@@ -148,6 +148,17 @@ fn young_rejects_what_it_cannot_eliminate() {
         &format!("{HEAD}{unc}subject to\n  P <= 0 for all R\n"),
     );
     assert!(e.contains("does not mention"), "{e}");
+    // mentioned, but every term with R cancels (a fuzz finding: it panicked)
+    let e = rejected(
+        "young",
+        &format!("{HEAD}{unc}subject to\n  He(0 * R * P) + P <= 0 for all R\n"),
+    );
+    assert!(e.contains("cancel out"), "{e}");
+    let e = rejected(
+        "young",
+        &format!("{HEAD}{unc}subject to\n  He(R * P) - He(R * P) + P <= 0 for all R\n"),
+    );
+    assert!(e.contains("cancel out"), "{e}");
     // not declared
     let e = rejected(
         "young",

@@ -303,6 +303,21 @@ fn eliminate(
             "not symmetric in the uncertainty",
         ));
     }
+    // Every term with R cancelled in the expansion (e.g. `He(0 * R * N)`).
+    if straight.is_empty() {
+        return Err(err(
+            c,
+            format!(
+                "`for all {}`, but the terms with `{}` cancel out",
+                r.name, r.name
+            ),
+            "this constraint does not depend on the uncertainty",
+        )
+        .with_note(format!(
+            "remove `for all {}` (or the terms that cancel)",
+            r.name
+        )));
+    }
     // Group by a common left factor (L), else by a common right factor (N).
     let (l, n): (Vec<Mono>, Vec<Mono>) = if straight
         .iter()
