@@ -56,16 +56,7 @@ fn pq_controller(cfg: &Config) -> PqController<StateFeedback> {
     let ue = inner.target.ue;
     let mut settings = PqSettings::ten_times_slower(300.0, cfg.switched.period(), cfg);
     settings.pll = None;
-    let steps = cfg
-        .microgrid
-        .steps
-        .iter()
-        .map(|s| PqStep {
-            t: s.t,
-            p: Some(s.p),
-            q: Some(s.q),
-        })
-        .collect();
+    let steps = cfg.microgrid.steps.iter().map(PqStep::from).collect();
     let mp = &cfg.microgrid;
     PqController::new(inner, settings, mp.p0, mp.q0, steps, ue, 100).expect("settings")
 }

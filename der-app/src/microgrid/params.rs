@@ -27,6 +27,17 @@ pub struct PowerStep {
     pub q: f64,
 }
 
+impl From<&PowerStep> for crate::control::pq::PqStep {
+    /// Both references change at the step.
+    fn from(s: &PowerStep) -> Self {
+        crate::control::pq::PqStep {
+            t: s.t,
+            p: Some(s.p),
+            q: Some(s.q),
+        }
+    }
+}
+
 /// A 30 km (or other) three-phase line, a single pi section.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

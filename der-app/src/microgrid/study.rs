@@ -142,15 +142,7 @@ pub fn run_study(cfg: &Config, settings: &StudySettings) -> Result<MicrogridStud
     let mut pq = PqSettings::ten_times_slower(wi, cfg.switched.period(), cfg);
     // The switched model's PLL at the PCC already supplies delta.
     pq.pll = None;
-    let steps = mp
-        .steps
-        .iter()
-        .map(|s| PqStep {
-            t: s.t,
-            p: Some(s.p),
-            q: Some(s.q),
-        })
-        .collect();
+    let steps = mp.steps.iter().map(PqStep::from).collect();
     let log_every = crate::config::integer_ratio(
         "microgrid.record_period",
         mp.record_period,
