@@ -170,7 +170,7 @@ fn nesting_and_size_limits() {
     );
     assert_has(
         &e,
-        &["t.lmi:5:", "may have more than 50000000 nonzero entries"],
+        &["t.lmi:5:", "may have more than 10000000 nonzero entries"],
     );
 }
 

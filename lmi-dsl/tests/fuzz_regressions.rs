@@ -40,6 +40,9 @@ const EXPECTED: &[(&str, &str)] = &[
     // `He(0 * R * N) ... for all R`: the Young pass indexed an empty list
     // of R terms (found by the spec target, session 2).
     ("spec/young_cancelled_r.lmi", "cancel out"),
+    // `var P : sym(4100)` with `-P >= 0`: 1.7e7 entries took more than 2 GB
+    // to bind (an out-of-memory found by the spec target, session 2).
+    ("spec/dense_sym_4100.lmi", "nonzero entries"),
     ("sdpa/huge_m.dat-s", "m = 100000000000000 but only"),
     ("sdpa/huge_block_count.dat-s", "blocks declared but only"),
     ("sdpa/huge_block.dat-s", "at most 10000000 is supported"),

@@ -19,10 +19,12 @@ use std::collections::BTreeMap;
 pub const MAX_SIZE: i64 = 1_000_000;
 /// Most scalar unknowns accepted in a bound problem.
 pub const MAX_UNKNOWNS: usize = 10_000_000;
-/// Most entries accepted in the upper triangles of all semidefinite
-/// constraints, counted by a structural bound on their nonzeros before they
-/// are built (see `Binder::nonzero_bound`).
-pub const MAX_PSD_ROWS: usize = 50_000_000;
+/// Most nonzero entries accepted in all semidefinite constraints, counted
+/// by a structural bound before they are built (see
+/// `Binder::nonzero_bound`). Each lowered entry costs about 100 bytes, so
+/// this keeps binding near 1 GB (a dense `sym(4100)` LMI, 1.7e7 entries,
+/// needed more than 2 GB: a fuzz finding).
+pub const MAX_PSD_ROWS: usize = 10_000_000;
 
 /// Run-time inputs: data matrices and parameter overrides, by name.
 #[derive(Clone, Debug, Default)]
@@ -487,12 +489,12 @@ impl Binder<'_> {
                 let nnz = self
                     .nonzero_bound(&c.lhs)
                     .saturating_add(self.nonzero_bound(&c.rhs));
-                psd_rows = psd_rows.saturating_add(nnz.div_ceil(2));
+                psd_rows = psd_rows.saturating_add(nnz);
                 if psd_rows > MAX_PSD_ROWS {
                     errs.push(BindError::Eval {
                         at: spec.at(c.span),
                         message: format!(
-                            "the semidefinite constraints up to this one may have more than {MAX_PSD_ROWS} nonzero entries in their upper triangles"
+                            "the semidefinite constraints up to this one may have more than {MAX_PSD_ROWS} nonzero entries"
                         ),
                     });
                     return errs;
