@@ -36,12 +36,10 @@ pub struct BoundCheck {
 /// (names of `uncertain` declarations, or inner names of structured ones).
 pub fn split_uncertain(
     front: &Front,
-    data: &BTreeMap<String, Mat<f64>>,
+    data: BTreeMap<String, Mat<f64>>,
 ) -> (BTreeMap<String, Mat<f64>>, BTreeMap<String, Mat<f64>>) {
     let names: BTreeSet<String> = instantiate::uncertain_names(&front.spec);
-    data.iter()
-        .map(|(k, v)| (k.clone(), v.clone()))
-        .partition(|(k, _)| !names.contains(k))
+    data.into_iter().partition(|(k, _)| !names.contains(k))
 }
 
 fn bind_errors(errs: &[crate::elab::BindError]) -> String {

@@ -236,11 +236,11 @@ pub fn run_check(path: &Path, inputs: &Inputs) -> i32 {
     if inputs.data.is_empty() && inputs.params.is_empty() {
         return EXIT_CERTIFIED;
     }
-    let b = match bindings(inputs) {
+    let mut b = match bindings(inputs) {
         Ok(b) => b,
         Err(c) => return c,
     };
-    let (data, uncertain) = crate::bound_check::split_uncertain(&f, &b.data);
+    let (data, uncertain) = crate::bound_check::split_uncertain(&f, std::mem::take(&mut b.data));
     if !uncertain.is_empty() {
         let names: Vec<&str> = uncertain.keys().map(String::as_str).collect();
         println!(
@@ -290,12 +290,12 @@ pub fn run_solve(
         Ok(f) => f,
         Err(c) => return c,
     };
-    let b = match bindings(inputs) {
+    let mut b = match bindings(inputs) {
         Ok(b) => b,
         Err(c) => return c,
     };
     // A bound uncertainty (`--data R=...`) is for the check only.
-    let (data, uncertain) = crate::bound_check::split_uncertain(&f, &b.data);
+    let (data, uncertain) = crate::bound_check::split_uncertain(&f, std::mem::take(&mut b.data));
     let b = Bindings { data, ..b };
     let t0 = Instant::now();
     // The check re-evaluates the user's own constraints when the spec can be

@@ -102,7 +102,7 @@ impl Program {
         options: &SolveOptions,
     ) -> Result<Solved, ProgramError> {
         let t0 = Instant::now();
-        let (data, uncertain) = crate::bound_check::split_uncertain(&self.front, &data);
+        let (data, uncertain) = crate::bound_check::split_uncertain(&self.front, data);
         let b = Bindings {
             data,
             params,
