@@ -23,6 +23,23 @@ fn mat(rows: &[&[f64]]) -> Mat<f64> {
     Mat::from_fn(rows.len(), rows[0].len(), |i, j| rows[i][j])
 }
 
+/// `minimize t  s.t.  A <= t I` (its value is lambda_max(A)).
+fn lambda_max_problem(a: &Mat<f64>) -> Problem {
+    let mut p = Problem::new();
+    let t = p.add_variable("t", VarKind::Scalar, Origin::default());
+    let ti = AffineMat::identity(a.nrows())
+        .scale_by(&p.variable(t).as_affine().entry(0, 0))
+        .unwrap();
+    p.add_constraint(
+        ConstraintKind::PsdLe,
+        AffineMat::from_constant(a).sub(&ti).unwrap(),
+        0.0,
+        Origin::text("A <= t I"),
+    );
+    p.objective = Objective::Minimize(LinExpr::unknown(0, 1.0), Origin::default());
+    p
+}
+
 /// min t s.t. A <= t I  gives lambda_max(A).
 #[test]
 fn largest_eigenvalue_by_sdp() {
@@ -37,18 +54,7 @@ fn largest_eigenvalue_by_sdp() {
         .unwrap()
         .last()
         .unwrap();
-    let mut p = Problem::new();
-    let t = p.add_variable("t", VarKind::Scalar, Origin::default());
-    let ti = AffineMat::identity(4)
-        .scale_by(&p.variable(t).as_affine().entry(0, 0))
-        .unwrap();
-    p.add_constraint(
-        ConstraintKind::PsdLe,
-        AffineMat::from_constant(&a).sub(&ti).unwrap(),
-        0.0,
-        Origin::text("A <= t I"),
-    );
-    p.objective = Objective::Minimize(LinExpr::unknown(0, 1.0), Origin::default());
+    let p = lambda_max_problem(&a);
     let out = run(&p);
     assert_eq!(out.result.status, SolveStatus::Solved);
     assert!(out.report.certified, "{:?}", out.report.failures);
@@ -157,18 +163,7 @@ fn hinf_norm_first_order() {
 #[test]
 fn failed_check_is_retried_and_reported() {
     let a = mat(&[&[1.0, 0.3], &[0.3, -2.0]]);
-    let mut p = Problem::new();
-    let t = p.add_variable("t", VarKind::Scalar, Origin::default());
-    let ti = AffineMat::identity(2)
-        .scale_by(&p.variable(t).as_affine().entry(0, 0))
-        .unwrap();
-    p.add_constraint(
-        ConstraintKind::PsdLe,
-        AffineMat::from_constant(&a).sub(&ti).unwrap(),
-        0.0,
-        Origin::text("A <= t I"),
-    );
-    p.objective = Objective::Minimize(LinExpr::unknown(0, 1.0), Origin::default());
+    let p = lambda_max_problem(&a);
     let tol = CheckTolerances {
         gap: 1e-300,
         ..CheckTolerances::default()
