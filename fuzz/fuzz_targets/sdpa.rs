@@ -11,14 +11,7 @@ fuzz_target!(|data: &[u8]| {
         // The reader bounds the sizes (`sdpa::MAX_PSD_ROWS`); compiling is
         // linear in them, so big (valid) blocks are only compiled up to a
         // budget that keeps each fuzz run short.
-        let rows: u64 = d
-            .block_sizes
-            .iter()
-            .map(|&s| {
-                let n = s.unsigned_abs();
-                if s > 0 { n * (n + 1) / 2 } else { n }
-            })
-            .sum();
+        let rows = d.cone_rows();
         if rows <= 100_000 {
             let _ = lmi_dsl::compile::compile(&p);
             let _ = lmi_dsl::sdpa::write(&p);

@@ -51,6 +51,24 @@ pub struct SdpaData {
     pub entries: Vec<(usize, usize, usize, usize, f64, usize)>,
 }
 
+impl SdpaData {
+    /// Rows of the compiled problem's cones: `n (n + 1) / 2` per PSD block
+    /// of side `n`, `n` per diagonal block (compiling is linear in it).
+    pub fn cone_rows(&self) -> u64 {
+        self.block_sizes
+            .iter()
+            .map(|&s| {
+                let n = s.unsigned_abs();
+                if s > 0 {
+                    n * (n + 1) / 2
+                } else {
+                    n
+                }
+            })
+            .sum()
+    }
+}
+
 struct Tokens<'a> {
     file: &'a str,
     toks: Vec<(usize, String)>,

@@ -80,9 +80,15 @@ fn run_spec(text: &str) -> Option<String> {
         Ok(front) => {
             let _ = lmi_dsl::syntax::print(&front.canonical);
             match lmi_dsl::program::bind_both(&front, &Bindings::default()) {
-                Ok((_, canonical)) => lmi_dsl::compile::compile(&canonical)
-                    .err()
-                    .map(|e| e.to_string()),
+                Ok((_, canonical)) => match lmi_dsl::compile::compile(&canonical) {
+                    Ok(_) => {
+                        // As the fuzz target: the primal check at a point.
+                        let x = vec![0.5; canonical.num_unknowns()];
+                        let _ = lmi_dsl::check::check_primal(&canonical, &x, &Default::default());
+                        None
+                    }
+                    Err(e) => Some(e.to_string()),
+                },
                 Err(e) => Some(e),
             }
         }
@@ -111,18 +117,7 @@ fn run_sdpa(text: &str) -> Option<String> {
             let p = lmi_dsl::sdpa::to_problem(&d, "fuzz.dat-s");
             // As the fuzz target: compile (linear in the block sizes) only
             // within a budget that keeps the run short.
-            let rows: u64 = d
-                .block_sizes
-                .iter()
-                .map(|&s| {
-                    let n = s.unsigned_abs();
-                    if s > 0 {
-                        n * (n + 1) / 2
-                    } else {
-                        n
-                    }
-                })
-                .sum();
+            let rows = d.cone_rows();
             if rows > 100_000 {
                 return None;
             }
