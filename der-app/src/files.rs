@@ -7,7 +7,7 @@
 //!   file. It refuses to replace a file that is an input of the run (the
 //!   same file by device and inode, so another spelling of the path or a
 //!   symbolic link is caught too), and explains a missing or read-only
-//!   target directory.
+//!   target directory. Its errors ([`FileError`]) name the file.
 
 use std::io::{Error, ErrorKind};
 use std::path::{Path, PathBuf};
@@ -32,6 +32,26 @@ fn file_id(path: &Path) -> Option<FileId> {
     #[cfg(not(unix))]
     {
         path.canonicalize().ok().map(FileId::Path)
+    }
+}
+
+/// A file that could not be read or written, with its path.
+#[derive(Debug, thiserror::Error)]
+#[error("{path}: {source}")]
+pub struct FileError {
+    /// The file.
+    pub path: String,
+    /// Cause.
+    pub source: Error,
+}
+
+impl FileError {
+    /// The error `source` on the file `path`.
+    pub fn new(path: &Path, source: Error) -> Self {
+        FileError {
+            path: path.display().to_string(),
+            source,
+        }
     }
 }
 
@@ -75,7 +95,7 @@ fn target_dir(path: &Path) -> &Path {
 
 /// A write error in terms of the target directory: missing, not a
 /// directory, or not writable (read-only, permissions).
-pub fn explain_write_error(path: &Path, e: Error) -> Error {
+fn explain_write_error(path: &Path, e: Error) -> Error {
     let dir = target_dir(path);
     match e.kind() {
         ErrorKind::NotFound if !dir.exists() => Error::new(
@@ -97,8 +117,12 @@ pub fn explain_write_error(path: &Path, e: Error) -> Error {
 }
 
 /// Writes `bytes` to `path` atomically (temporary file, then rename);
-/// never over an input of this run.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+/// never over an input of this run. Every output of der goes through here.
+pub fn write_atomic(path: &Path, bytes: impl AsRef<[u8]>) -> Result<(), FileError> {
+    write_atomic_io(path, bytes.as_ref()).map_err(|e| FileError::new(path, e))
+}
+
+fn write_atomic_io(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     if let Some(input) = input_named_by(path) {
         return Err(Error::new(
             ErrorKind::AlreadyExists,
@@ -134,7 +158,7 @@ mod tests {
         let other_spelling = dir.join(".").join("data.csv");
         for target in [&input, &other_spelling] {
             let e = write_atomic(target, b"new").unwrap_err();
-            assert_eq!(e.kind(), ErrorKind::AlreadyExists);
+            assert_eq!(e.source.kind(), ErrorKind::AlreadyExists);
             assert!(e.to_string().contains("is an input of this run"), "{e}");
         }
         #[cfg(unix)]

@@ -4,7 +4,8 @@
 //! same data set. And output files: a missing or unwritable target
 //! directory is a clear error.
 
-use der_app::data::csv::{parse_data_set, to_csv_string, write_atomic};
+use der_app::data::csv::{parse_data_set, to_csv_string};
+use der_app::files::write_atomic;
 use std::path::{Path, PathBuf};
 
 fn inputs() -> Vec<PathBuf> {

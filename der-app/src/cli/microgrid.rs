@@ -109,8 +109,8 @@ pub fn run_command(cli: &Cli, a: &MicrogridArgs) -> Result<Outcome, CliError> {
     let mut text = study.summary();
     let csv_path = a.out.join("trajectory.csv");
     let sum_path = a.out.join("summary.txt");
-    crate::data::csv::write_atomic(&csv_path, &study.trajectory_csv())?;
-    crate::data::csv::write_atomic(&sum_path, &text)?;
+    crate::files::write_atomic(&csv_path, study.trajectory_csv())?;
+    crate::files::write_atomic(&sum_path, &text)?;
     text.push_str(&format!(
         "wrote {}, {} and {}\n",
         report.display(),

@@ -10,9 +10,10 @@ pub mod values;
 
 pub use values::{BridgeArg, ConverterArg, DerivativeArg, ExcitationArg, PlantArg};
 
-use crate::data::csv::{read_data_set, trajectory_csv, write_atomic, write_data_set, DataError};
+use crate::data::csv::{read_data_set, trajectory_csv, write_data_set, DataError};
 use crate::data::experiment::{run_experiment, ExperimentError};
 use crate::equilibrium::{self, Equilibrium, EquilibriumError};
+use crate::files::{write_atomic, FileError};
 use crate::params::{Config, ConfigError, EventSpec, NoiseKind, PlantParam};
 use crate::plant::{INPUTS, STATES};
 use crate::sim::{simulate, Gain, PlantKind, Scenario, SimError, SimStatus, StateFeedback};
@@ -200,6 +201,9 @@ pub enum CliError {
     /// Data file failure.
     #[error(transparent)]
     Data(#[from] DataError),
+    /// An output file could not be written.
+    #[error(transparent)]
+    File(#[from] FileError),
     /// A report could not be produced.
     #[error("{0}")]
     Report(String),
@@ -267,6 +271,7 @@ impl CliError {
             CliError::Config(_)
             | CliError::Equilibrium(_)
             | CliError::Data(_)
+            | CliError::File(_)
             | CliError::Arg { .. } => exit::BAD_INPUT,
             CliError::Experiment(e) => experiment(e),
             CliError::Sim(e) => sim(e),
@@ -755,7 +760,7 @@ fn run_design(cli: &Cli, a: &design::DesignArgs) -> Result<Outcome, CliError> {
                 "certified": cert.level == crate::design::certify::Level::Certified,
                 "level": cert.level,
             });
-            write_atomic(path, &format!("{json}\n"))?;
+            write_atomic(path, format!("{json}\n"))?;
         }
     }
     let stdout = if a.json {

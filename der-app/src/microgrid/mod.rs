@@ -393,55 +393,6 @@ fn tracking(mp: &MicrogridParams, records: &[MicrogridRecord]) -> Vec<SegmentTra
     out
 }
 
-/// The trajectory as CSV (with a commented header of the settings).
-pub fn trajectory_csv(config: &Config, run: &MicrogridRun, controller: &str) -> String {
-    let mp = &config.microgrid;
-    let mut s = String::new();
-    s.push_str("# der microgrid trajectory v1\n");
-    s.push_str(&format!("# controller = {controller}\n"));
-    s.push_str(&format!(
-        "# converter = {}, bridge = {}, f_sw = {} Hz, v_dc = {} V\n",
-        mp.converter, config.switched.bridge, config.switched.f_sw, config.switched.v_dc
-    ));
-    s.push_str(&format!("# status = {}\n", run.status));
-    s.push_str(
-        "t [s],v1 [pu],v2 [pu],v3 [pu],P [W],Q [VAR],P_ref [W],Q_ref [VAR],i_od [A],i_oq [A],\
-         i_d_ref [A],i_q_ref [A],delta [rad],v_c [V],omega_s [rad/s],omega_pll [rad/s],\
-         P_wind [W],Q_wind [VAR],P_bat [W],Q_bat [VAR],soc [1],P_grid [W],Q_grid [VAR]\n",
-    );
-    for r in &run.records {
-        let vals = [
-            r.t,
-            r.v_pu[0],
-            r.v_pu[1],
-            r.v_pu[2],
-            r.der_power[0],
-            r.der_power[1],
-            r.der_ref[0],
-            r.der_ref[1],
-            r.i_o[0],
-            r.i_o[1],
-            r.i_ref[0],
-            r.i_ref[1],
-            r.delta,
-            r.u[0],
-            r.u[1],
-            r.omega_pll,
-            r.wind[0],
-            r.wind[1],
-            r.battery[0],
-            r.battery[1],
-            r.soc,
-            r.grid[0],
-            r.grid[1],
-        ];
-        let line: Vec<String> = vals.iter().map(|v| v.to_string()).collect();
-        s.push_str(&line.join(","));
-        s.push('\n');
-    }
-    s
-}
-
 /// A short text summary: status, real-time factor, tracking per segment.
 pub fn summary(config: &Config, run: &MicrogridRun, controller: &str) -> String {
     let mp = &config.microgrid;

@@ -12,6 +12,7 @@ pub mod format;
 pub mod plot;
 pub mod tables;
 
+use crate::files::{write_atomic, FileError};
 pub use plot::{Figure, LineKind, Panel, PlotError, Series};
 use std::path::{Path, PathBuf};
 
@@ -19,13 +20,8 @@ use std::path::{Path, PathBuf};
 #[derive(Debug, thiserror::Error)]
 pub enum ReportError {
     /// File system failure.
-    #[error("{path}: {source}")]
-    Io {
-        /// The file or directory.
-        path: String,
-        /// Cause.
-        source: std::io::Error,
-    },
+    #[error(transparent)]
+    Io(#[from] FileError),
     /// A figure failed to render.
     #[error(transparent)]
     Plot(#[from] PlotError),
@@ -106,15 +102,6 @@ impl Table {
     }
 }
 
-/// Write bytes atomically: a temporary file in the same directory, then a
-/// rename, so a reader never sees a half-written file.
-pub fn write_atomic_bytes(path: &Path, bytes: &[u8]) -> Result<(), ReportError> {
-    crate::files::write_atomic(path, bytes).map_err(|source| ReportError::Io {
-        path: path.display().to_string(),
-        source,
-    })
-}
-
 /// Builds `report.md` and its figures in a directory.
 #[derive(Debug)]
 pub struct ReportWriter {
@@ -126,10 +113,7 @@ pub struct ReportWriter {
 impl ReportWriter {
     /// A report in `dir` (created if missing).
     pub fn new(dir: &Path, title: &str) -> Result<Self, ReportError> {
-        std::fs::create_dir_all(dir).map_err(|source| ReportError::Io {
-            path: dir.display().to_string(),
-            source,
-        })?;
+        std::fs::create_dir_all(dir).map_err(|source| FileError::new(dir, source))?;
         Ok(Self {
             dir: dir.to_path_buf(),
             body: format!("# {title}\n\n"),
@@ -180,8 +164,8 @@ impl ReportWriter {
         let png = plot::render_png(fig)?;
         let svg_path = self.dir.join(format!("{name}.svg"));
         let png_path = self.dir.join(format!("{name}.png"));
-        write_atomic_bytes(&svg_path, svg.as_bytes())?;
-        write_atomic_bytes(&png_path, &png)?;
+        write_atomic(&svg_path, svg)?;
+        write_atomic(&png_path, &png)?;
         self.files.push(svg_path);
         self.files.push(png_path);
         self.body.push_str(&format!(
@@ -194,7 +178,7 @@ impl ReportWriter {
     /// Write another file (e.g. a trajectory CSV) into the directory.
     pub fn attach(&mut self, file_name: &str, text: &str) -> Result<PathBuf, ReportError> {
         let p = self.dir.join(file_name);
-        write_atomic_bytes(&p, text.as_bytes())?;
+        write_atomic(&p, text)?;
         self.files.push(p.clone());
         Ok(p)
     }
@@ -207,7 +191,7 @@ impl ReportWriter {
     /// Write `report.md`; returns its path and every file written.
     pub fn finish(self) -> Result<(PathBuf, Vec<PathBuf>), ReportError> {
         let p = self.dir.join("report.md");
-        write_atomic_bytes(&p, self.body.as_bytes())?;
+        write_atomic(&p, &self.body)?;
         Ok((p, self.files))
     }
 }

@@ -15,10 +15,11 @@
 //! that over-modulates the switched bridge; the decay + gain-limit variant
 //! keeps ||K|| <= 1000 (SI), which is why it is the default here.
 
-use crate::microgrid::{run, summary, trajectory_csv, MicrogridRun, References};
+use crate::microgrid::{run, summary, MicrogridRun, References};
 
 use super::StudyError;
 use crate::control::pq::{PqController, PqSample, PqSettings, PqStep};
+use crate::data::csv::microgrid_trajectory_csv;
 use crate::data::experiment::{run_experiment, DesignData};
 use crate::design::{design, DesignOutcome};
 use crate::equilibrium;
@@ -212,7 +213,7 @@ impl MicrogridStudy {
 
     /// The trajectory CSV.
     pub fn trajectory_csv(&self) -> String {
-        trajectory_csv(
+        microgrid_trajectory_csv(
             &self.config,
             &self.run,
             &format!("{}; {}", self.controller, gain_text(&self.k)),
