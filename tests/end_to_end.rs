@@ -66,7 +66,7 @@ fn default_experiment_design_and_closed_loop_settle_to_the_set_point() {
         .closed_loop_eigenvalues
         .unwrap()
         .iter()
-        .map(|e| e.0)
+        .map(|e| e.re)
         .fold(f64::MIN, f64::max);
     assert!(slowest < -50.0, "decay rate not met: {slowest}");
     // The nonlinear closed loop: a set-point step 15/10 A -> 20/5 A.

@@ -50,7 +50,7 @@ fn redesign_after_the_inductance_doubles_is_certified_stable_and_bumpless() {
         .expect("equilibrium");
     let (a, b) = LumpedModel::new(changed).linearize(&eq.xe, &eq.ue);
     let ev = closed_loop_eigenvalues(&a, &b, &k);
-    assert!(ev.iter().all(|e| e.0 < -10.0), "{ev:?}");
+    assert!(ev.iter().all(|e| e.re < -10.0), "{ev:?}");
 
     // Both runs complete; the re-designed loop settles on the set-point.
     let [fixed, adapted] = &run.reports;

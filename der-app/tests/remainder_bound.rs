@@ -60,7 +60,7 @@ fn synthetic(seed: u64, t: usize, rem: f64, rem_delta: f64) -> Synthetic {
 }
 
 fn truth(s: &Synthetic) -> f64 {
-    lambda_max(3, &gram(&s.r)).expect("eigenvalues")
+    lambda_max(gram(&s.r)).expect("eigenvalues")
 }
 
 #[test]
@@ -79,7 +79,7 @@ fn lower_bound_never_exceeds_the_true_remainder() {
         assert_eq!(rt.complement_dim, t - 5);
         // The remainder found from data is the true one with A, B analytic.
         let r2 = true_remainder(&s.x1, &s.x0, &s.u0, &s.a, &s.b);
-        assert!((lambda_max(3, &gram(&r2)).expect("eigenvalues") - tr).abs() <= 1e-6 * tr);
+        assert!((lambda_max(gram(&r2)).expect("eigenvalues") - tr).abs() <= 1e-6 * tr);
         // With many samples the projected part is most of the remainder.
         if t >= 40 {
             assert!(

@@ -2,10 +2,12 @@
 
 mod validate_support;
 
+use der_app::num::eig;
 use der_app::plant::LumpedModel;
 use der_app::sim::SimStatus;
 use der_app::validate::{closed_loop_eigenvalues, validate, ValidationScenario};
 use der_app::{equilibrium, Config};
+use faer::Mat;
 use validate_support::{coarse_config, lqr_gain};
 
 #[test]
@@ -16,7 +18,7 @@ fn lqr_gain_settles_on_the_nonlinear_plant() {
     let (a, b) = LumpedModel::new(cfg.plant).linearize(&eq.xe, &eq.ue);
     let ev = closed_loop_eigenvalues(&a, &b, &k);
     println!("K = {k:?}\neig(A+BK) = {ev:?}");
-    assert!(ev.iter().all(|e| e.0 < 0.0), "{ev:?}");
+    assert!(ev.iter().all(|e| e.re < 0.0), "{ev:?}");
     for sc in [
         ValidationScenario::startup(0.3),
         ValidationScenario::step(0.4, 20.0, 5.0),
@@ -37,7 +39,7 @@ fn lqr_gain_settles_on_the_nonlinear_plant() {
 
 #[test]
 fn eigenvalues_of_3x3_matrices() {
-    use der_app::validate::eigenvalues_3x3;
+    let eig3 = |m: &[[f64; 3]; 3]| eig(Mat::from_fn(3, 3, |i, j| m[i][j]));
     // Block diag(rotation-like 2x2 with eigenvalues -1 +- 2j, -5), then a
     // similarity transform to mix the blocks.
     let d = [[-1.0, 2.0, 0.0], [-2.0, -1.0, 0.0], [0.0, 0.0, -5.0]];
@@ -58,20 +60,23 @@ fn eigenvalues_of_3x3_matrices() {
             }
         }
     }
-    let ev = eigenvalues_3x3(&m);
-    assert!((ev[0].0 + 5.0).abs() < 1e-9 && ev[0].1 == 0.0, "{ev:?}");
+    let ev = eig3(&m);
+    assert!((ev[0].re + 5.0).abs() < 1e-9 && ev[0].im == 0.0, "{ev:?}");
     assert!(
-        (ev[1].0 + 1.0).abs() < 1e-9 && (ev[1].1 + 2.0).abs() < 1e-9,
+        (ev[1].re + 1.0).abs() < 1e-9 && (ev[1].im + 2.0).abs() < 1e-9,
         "{ev:?}"
     );
     assert!(
-        (ev[2].0 + 1.0).abs() < 1e-9 && (ev[2].1 - 2.0).abs() < 1e-9,
+        (ev[2].re + 1.0).abs() < 1e-9 && (ev[2].im - 2.0).abs() < 1e-9,
         "{ev:?}"
     );
     // Real distinct eigenvalues of a triangular matrix.
-    let ev = eigenvalues_3x3(&[[-3.0, 1.0, 7.0], [0.0, 2.0, 4.0], [0.0, 0.0, -1336.0]]);
-    assert!((ev[0].0 + 1336.0).abs() < 1e-9 && (ev[1].0 + 3.0).abs() < 1e-9);
-    assert!((ev[2].0 - 2.0).abs() < 1e-9);
+    let ev = eig3(&[[-3.0, 1.0, 7.0], [0.0, 2.0, 4.0], [0.0, 0.0, -1336.0]]);
+    assert!((ev[0].re + 1336.0).abs() < 1e-9 && (ev[1].re + 3.0).abs() < 1e-9);
+    assert!((ev[2].re - 2.0).abs() < 1e-9);
+    // Non-finite entries give NaN, which no stability test accepts.
+    let ev = eig3(&[[f64::NAN, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+    assert!(ev.iter().all(|z| z.re.is_nan()), "{ev:?}");
 }
 
 #[test]
@@ -109,9 +114,9 @@ fn eigenvalues_spanning_four_decades_match_the_characteristic_polynomial() {
     let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
         - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
         + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-    assert!(ev.iter().all(|e| e.1 == 0.0), "{ev:?}");
-    let sum: f64 = ev.iter().map(|e| e.0).sum();
-    let prod: f64 = ev.iter().map(|e| e.0).product();
+    assert!(ev.iter().all(|e| e.im == 0.0), "{ev:?}");
+    let sum: f64 = ev.iter().map(|e| e.re).sum();
+    let prod: f64 = ev.iter().map(|e| e.re).product();
     assert!((sum - tr).abs() <= 1e-9 * tr.abs(), "{sum} vs trace {tr}");
     assert!(
         (prod - det).abs() <= 1e-6 * det.abs(),
@@ -120,8 +125,69 @@ fn eigenvalues_spanning_four_decades_match_the_characteristic_polynomial() {
     for (e, printed) in ev.iter().zip([-98191.818, -81.700, -17.485]) {
         // K above is rounded to 7 digits, so allow 1e-6 relative.
         assert!(
-            (e.0 - printed).abs() < 1e-6 * printed.abs() + 2e-3,
+            (e.re - printed).abs() < 1e-6 * printed.abs() + 2e-3,
             "{ev:?}"
         );
     }
+}
+
+/// faer's eigenvalues of the paper's A + B K (spanning -98191 to -17)
+/// against a reference computed without faer: each real root of the
+/// characteristic cubic det(lambda I - M), refined by Newton's method in
+/// f64 from faer's value, and the residual of each eigenvalue as
+/// sigma_min(M - lambda I) relative to ||M||.
+#[test]
+fn eigenvalues_spanning_four_decades_match_a_reference() {
+    let cfg = Config::default();
+    let eq = equilibrium::from_currents(&cfg.plant, cfg.setpoint.i_d, cfg.setpoint.i_q)
+        .expect("equilibrium");
+    let (a, b) = LumpedModel::new(cfg.plant).linearize(&eq.xe, &eq.ue);
+    let k = [
+        [-8.101786e-1, -1.514009e1, -1.596893e3],
+        [2.238343e2, 7.460032e2, 8.635831e4],
+    ];
+    let ev = closed_loop_eigenvalues(&a, &b, &k);
+    let mut m = a;
+    for i in 0..3 {
+        for j in 0..3 {
+            m[i][j] += b[i][0] * k[0][j] + b[i][1] * k[1][j];
+        }
+    }
+    // p(l) = l^3 - c2 l^2 + c1 l - c0 (trace, sum of principal 2x2 minors, det).
+    let c2 = m[0][0] + m[1][1] + m[2][2];
+    let minor = |i: usize, j: usize| m[i][i] * m[j][j] - m[i][j] * m[j][i];
+    let c1 = minor(0, 1) + minor(0, 2) + minor(1, 2);
+    let c0 = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    let p = |l: f64| ((l - c2) * l + c1) * l - c0;
+    let dp = |l: f64| (3.0 * l - 2.0 * c2) * l + c1;
+    let norm = Mat::from_fn(3, 3, |i, j| m[i][j]).norm_l2();
+    for z in &ev {
+        assert_eq!(z.im, 0.0, "{ev:?}");
+        let mut l = z.re;
+        for _ in 0..50 {
+            let step = p(l) / dp(l);
+            l -= step;
+            if step.abs() <= 1e-15 * l.abs() {
+                break;
+            }
+        }
+        assert!(
+            (z.re - l).abs() <= 1e-9 * l.abs(),
+            "faer {} vs the cubic's root {l}",
+            z.re
+        );
+        let shifted = Mat::from_fn(3, 3, |i, j| m[i][j] - if i == j { z.re } else { 0.0 });
+        let s = shifted.singular_values().expect("svd");
+        let smin = s.iter().copied().fold(f64::INFINITY, f64::min);
+        assert!(smin <= 1e-12 * norm, "sigma_min {smin} for {}", z.re);
+    }
+    // The three roots are distinct: -98191.8, -81.7, -17.5.
+    assert!(
+        ev[0].re < -9.8e4
+            && (-82.0..-81.0).contains(&ev[1].re)
+            && (-18.0..-17.0).contains(&ev[2].re),
+        "{ev:?}"
+    );
 }

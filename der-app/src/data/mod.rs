@@ -96,6 +96,18 @@ impl Matrix {
     }
 }
 
+/// faer views the row-major entries in place (no copy).
+impl faer::mat::AsMatRef for Matrix {
+    type T = f64;
+    type Rows = usize;
+    type Cols = usize;
+    type Owned = faer::Mat<f64>;
+
+    fn as_mat_ref(&self) -> faer::MatRef<'_, f64> {
+        faer::MatRef::from_row_major_slice(&self.data, self.rows, self.cols)
+    }
+}
+
 /// One data sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample {

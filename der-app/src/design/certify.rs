@@ -456,7 +456,7 @@ pub fn certify(data: &DesignData, options: &CertifyOptions) -> Result<Certificat
     // What the data prove of ||R||, in SI (the design may run in per unit).
     let data_lower_bound = crate::design::remainder::projected_gram(&data.x1, &data.x0, &data.u0)
         .ok()
-        .and_then(|(l, _)| crate::design::remainder::lambda_max(3, &l).ok())
+        .and_then(|(l, _)| crate::design::remainder::lambda_max(&l).ok())
         .map_or(f64::NAN, |v| v.max(0.0).sqrt());
     if let Some(p) = &problem {
         if !reasons.contains(p) {

@@ -25,10 +25,10 @@ pub mod remainder;
 
 use crate::data::experiment::DesignData;
 use crate::data::Matrix;
-use crate::design::remainder::{remainder_test, true_remainder, RemainderTest, Scaling, Verdict};
+use crate::design::remainder::{remainder_test, true_remainder, RemainderTest, Verdict};
 use crate::num::closed_loop_eigenvalues;
 use crate::sim::Gain;
-use faer::Mat;
+use faer::{c64, Mat};
 use lmi_dsl::program::{Program, ProgramError, SolveOptions};
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -158,7 +158,8 @@ pub struct DesignTimings {
     pub total: f64,
 }
 
-/// What a design found.
+/// What a design found. Its serialisation is the JSON of `der design
+/// --json` (with [`to_json`]'s equilibrium and verdict).
 #[derive(Clone, Debug, Serialize)]
 pub struct DesignOutcome {
     /// Solver status, as lmi-dsl reports it.
@@ -177,15 +178,20 @@ pub struct DesignOutcome {
     /// Failed checks (empty when lmi_certified).
     pub check_failures: Vec<String>,
     /// K in SI units (rows: v_s, omega_s; columns: i_od, i_oq, delta), when solved.
+    #[serde(rename = "K")]
     pub k: Option<Gain>,
-    /// The lambda multiplier and lambda_min(P), when solved.
+    /// The lambda multiplier and lambda_min(P), when solved (printed, not
+    /// in the JSON).
+    #[serde(skip)]
     pub lambda: Option<f64>,
+    #[serde(skip)]
     pub p_min_eigenvalue: Option<f64>,
     /// The data-only test of the assumed bound, in the design's units.
     pub remainder: RemainderTest,
     /// eig(A + B K) for the analytic A, B (known in simulation; nominal
-    /// parameters for user data), as (re, im).
-    pub closed_loop_eigenvalues: Option<[(f64, f64); 3]>,
+    /// parameters for user data); in JSON as [re, im] pairs.
+    #[serde(serialize_with = "crate::num::serialize_eigenvalues")]
+    pub closed_loop_eigenvalues: Option<[c64; 3]>,
     /// The units of the design ("SI" or "per unit").
     pub units: String,
     /// The data reductions lmi-dsl applied (`Y : T rows -> Z_Y : r rows`);
@@ -198,7 +204,7 @@ impl DesignOutcome {
     /// Whether A + B K is Hurwitz for the analytic A, B.
     pub fn model_stable(&self) -> Option<bool> {
         self.closed_loop_eigenvalues
-            .map(|e| e.iter().all(|(re, _)| *re < 0.0))
+            .map(|e| e.iter().all(|z| z.re < 0.0))
     }
 
     /// One line: what to believe about this K.
@@ -240,18 +246,11 @@ impl DesignOutcome {
     }
 }
 
+/// A data matrix in the design's units (row i divided by `row_scale[i]`), as
+/// faer's matrix: the one copy that both the program and the remainder test
+/// read.
 fn to_mat(m: &Matrix, row_scale: &[f64]) -> Mat<f64> {
     Mat::from_fn(m.rows, m.cols, |i, j| m.get(i, j) / row_scale[i])
-}
-
-fn scaled(m: &Matrix, row_scale: &[f64]) -> Matrix {
-    let mut out = m.clone();
-    for i in 0..m.rows {
-        for j in 0..m.cols {
-            out.set(i, j, m.get(i, j) / row_scale[i]);
-        }
-    }
-    out
 }
 
 /// Designs K from the data (see the module doc).
@@ -299,10 +298,15 @@ pub fn design(data: &DesignData, options: &DesignOptions) -> Result<DesignOutcom
         params.insert("dr".into(), options.dr);
     }
     let program = Program::from_text(&name, &text, SolveOptions::default().eps)?;
+    let (x1, x0, u0) = (
+        to_mat(&data.x1, &sx),
+        to_mat(&data.x0, &sx),
+        to_mat(&data.u0, &su),
+    );
     let bound = BTreeMap::from([
-        ("X1".to_string(), to_mat(&data.x1, &sx)),
-        ("X0".to_string(), to_mat(&data.x0, &sx)),
-        ("U0".to_string(), to_mat(&data.u0, &su)),
+        ("X1".to_string(), x1.clone()),
+        ("X0".to_string(), x0.clone()),
+        ("U0".to_string(), u0.clone()),
     ]);
     // DD in the design's units (E picks the current rows 1 and 2 of X1).
     let dd_design = options.dd.map(|dd| [dd[0] / sx[0], dd[1] / sx[1]]);
@@ -339,15 +343,11 @@ pub fn design(data: &DesignData, options: &DesignOptions) -> Result<DesignOutcom
         [0.0, options.dr * dd[1]],
         [0.0, 0.0],
     ]);
-    let (x1s, x0s, u0s) = (
-        scaled(&data.x1, &sx),
-        scaled(&data.x0, &sx),
-        scaled(&data.u0, &su),
-    );
-    let mut remainder = remainder_test(&x1s, &x0s, &u0s, &dr)?;
+    let mut remainder = remainder_test(&x1, &x0, &u0, &dr)?;
     // lambda_max(R R') of the true remainder (the model's A, B), in the same units
     let r_si = true_remainder(&data.x1, &data.x0, &data.u0, &data.a, &data.b);
-    remainder.set_true_remainder(&scaled(&r_si, &sx), &dr)?;
+    let r = Mat::from_fn(r_si.nrows(), r_si.ncols(), |i, j| r_si[(i, j)] / sx[i]);
+    remainder.set_true_remainder(&r, &dr)?;
     let closed_loop_eigenvalues = k.map(|k| {
         let a: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| data.a.get(i, j)));
         let b: [[f64; 2]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| data.b.get(i, j)));
@@ -388,45 +388,24 @@ pub fn design(data: &DesignData, options: &DesignOptions) -> Result<DesignOutcom
     })
 }
 
-/// The JSON of `der design --json`.
+/// The JSON of `der design --json`: the outcome's own serialisation, with
+/// the equilibrium of the data and the verdict.
 pub fn to_json(o: &DesignOutcome, data: &DesignData) -> serde_json::Value {
-    let eig = o
-        .closed_loop_eigenvalues
-        .map(|e| e.iter().map(|(re, im)| vec![*re, *im]).collect::<Vec<_>>());
-    // A number when some s DR is not falsified, else null and why.
-    let (scaling, scaling_reason) = match o.remainder.smallest_scaling {
-        Scaling::Finite { s } => (Some(s), None),
-        Scaling::Infinite { outside } => (
-            None,
-            Some(format!(
-                "no scaling of DR works: the data have a remainder component outside range(DR) \
-                 (lambda_max {outside:.3e})"
-            )),
-        ),
-    };
-    serde_json::json!({
-        "status": o.status,
-        "not_falsified": o.not_falsified,
-        "reductions": o.reductions,
-        "lmi_certified": o.lmi_certified,
-        "lmi_verified": o.lmi_verified,
-        "verify_note": o.verify_note,
-        "K": o.k.map(|k| k.iter().map(|r| r.to_vec()).collect::<Vec<_>>()),
-        "xe": data.equilibrium.xe,
-        "ue": data.equilibrium.ue,
-        "units": o.units,
-        "remainder": {
-            "lower_bound": o.remainder.lower_bound,
-            "assumed": o.remainder.assumed,
-            "verdict": o.remainder.verdict.to_string(),
-            "smallest_scaling": scaling,
-            "smallest_scaling_reason": scaling_reason,
-            "true_lambda_max": o.remainder.true_remainder,
-            "true_bound_margin": o.remainder.true_bound_margin,
-        },
-        "closed_loop_eigenvalues": eig,
-        "check_failures": o.check_failures,
-        "timings": o.timings,
-        "verdict": o.verdict(),
+    #[derive(Serialize)]
+    struct Json<'a> {
+        #[serde(flatten)]
+        outcome: &'a DesignOutcome,
+        xe: [f64; 3],
+        ue: [f64; 2],
+        verdict: String,
+    }
+    serde_json::to_value(Json {
+        outcome: o,
+        xe: data.equilibrium.xe,
+        ue: data.equilibrium.ue,
+        verdict: o.verdict(),
     })
+    // Cannot fail: every map key is a string, and serde_json writes a
+    // non-finite number as null.
+    .unwrap_or(serde_json::Value::Null)
 }

@@ -1,6 +1,6 @@
 //! The data-only test of the remainder bound; its dense linear algebra
-//! (symmetric eigenvalues, an orthonormal basis of a row space) is faer's,
-//! through [`crate::num`].
+//! (products, symmetric eigenvalues, an orthonormal basis of a row space) is
+//! faer's, the decompositions through [`crate::num`].
 //!
 //! With W0 = [X0; U0] ((n+m) x T) and Pi = I - Q Q' the projector onto the
 //! orthogonal complement of W0's row space (Q: orthonormal basis of the row
@@ -24,6 +24,8 @@
 
 use crate::data::experiment::DesignData;
 use crate::data::Matrix;
+use crate::num::Dense;
+use faer::{Mat, MatRef};
 use serde::Serialize;
 
 /// Relative rank tolerance of W0: singular values of the row-equilibrated W0
@@ -104,7 +106,8 @@ impl std::fmt::Display for Scaling {
     }
 }
 
-/// Result of the data-only remainder test.
+/// Result of the data-only remainder test. Its serialisation is the
+/// `remainder` object of `der design --json`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RemainderTest {
     /// lambda_max(X1 Pi X1'), a lower bound on lambda_max(R R').
@@ -112,22 +115,31 @@ pub struct RemainderTest {
     /// lambda_max(DR DR'), the assumed bound.
     pub assumed: f64,
     /// lambda_min(DR DR' - L): negative beyond -tol means falsified.
+    #[serde(skip)]
     pub margin: f64,
     /// The tolerance of the verdict.
+    #[serde(skip)]
     pub tolerance: f64,
-    /// consistent / falsified by the data.
+    /// consistent / falsified by the data (in JSON as the words printed).
+    #[serde(serialize_with = "serialize_display")]
     pub verdict: Verdict,
-    /// Smallest s with L <= s^2 DR DR'.
+    /// Smallest s with L <= s^2 DR DR' (in JSON as `smallest_scaling`, a
+    /// number or null, and `smallest_scaling_reason`).
+    #[serde(flatten, serialize_with = "serialize_scaling")]
     pub smallest_scaling: Scaling,
     /// Rank of W0 = [X0; U0] at [`RANK_RTOL`].
+    #[serde(skip)]
     pub rank_w0: usize,
     /// T - rank: the dimension of the space the test looks at (0: no
     /// information, L = 0).
+    #[serde(skip)]
     pub complement_dim: usize,
     /// Number of samples T.
+    #[serde(skip)]
     pub samples: usize,
     /// lambda_max(R R') with R = X1 - A X0 - B U0 for the analytic A, B
     /// (simulation only).
+    #[serde(rename = "true_lambda_max")]
     pub true_remainder: Option<f64>,
     /// lambda_min(DR DR' - R R') for that true R (simulation only):
     /// negative means the true remainder is outside the assumed set, which
@@ -135,13 +147,46 @@ pub struct RemainderTest {
     pub true_bound_margin: Option<f64>,
 }
 
+fn serialize_display<S: serde::Serializer>(
+    v: &impl std::fmt::Display,
+    s: S,
+) -> Result<S::Ok, S::Error> {
+    s.collect_str(v)
+}
+
+/// The factor (null when infinite) and, when infinite, why.
+fn serialize_scaling<S: serde::Serializer>(v: &Scaling, s: S) -> Result<S::Ok, S::Error> {
+    #[derive(Serialize)]
+    struct Json {
+        smallest_scaling: Option<f64>,
+        smallest_scaling_reason: Option<String>,
+    }
+    let json = match *v {
+        Scaling::Finite { s } => Json {
+            smallest_scaling: Some(s),
+            smallest_scaling_reason: None,
+        },
+        Scaling::Infinite { outside } => Json {
+            smallest_scaling: None,
+            smallest_scaling_reason: Some(format!(
+                "no scaling of DR works: the data have a remainder component outside range(DR) \
+                 (lambda_max {outside:.3e})"
+            )),
+        },
+    };
+    json.serialize(s)
+}
+
 impl RemainderTest {
     /// Sets the true remainder's figures (simulation only).
-    pub fn set_true_remainder(&mut self, r: &Matrix, dr: &Matrix) -> Result<(), RemainderError> {
+    pub fn set_true_remainder(
+        &mut self,
+        r: impl Dense,
+        dr: impl Dense,
+    ) -> Result<(), RemainderError> {
         let (rr, m) = (gram(r), gram(dr));
-        self.true_remainder = Some(lambda_max(r.rows, &rr)?);
-        let diff: Vec<f64> = m.iter().zip(&rr).map(|(a, b)| a - b).collect();
-        self.true_bound_margin = sym_eigen(r.rows, &diff)?.0.first().copied();
+        self.true_remainder = Some(lambda_max(&rr)?);
+        self.true_bound_margin = sym_eigen(m - rr)?.0.first().copied();
         Ok(())
     }
 
@@ -228,52 +273,36 @@ pub fn certification(solver_certified: bool, test: &RemainderTest) -> Certificat
     }
 }
 
-/// A symmetric n x n matrix as row-major entries.
-fn sym_from(n: usize, f: impl Fn(usize, usize) -> f64) -> Vec<f64> {
-    let mut m = vec![0.0; n * n];
-    for i in 0..n {
-        for j in 0..n {
-            m[i * n + j] = f(i, j);
-        }
-    }
-    m
+/// Eigen-decomposition of a symmetric matrix: (eigenvalues ascending,
+/// eigenvectors as the columns, in the same order); see
+/// [`crate::num::sym_eig`].
+pub fn sym_eigen(a: impl Dense) -> Result<(Vec<f64>, Mat<f64>), RemainderError> {
+    Ok(crate::num::sym_eig(a)?)
 }
 
-/// Eigen-decomposition of a symmetric n x n matrix (row-major): (eigenvalues
-/// ascending, eigenvectors as columns of a row-major n x n matrix, in the
-/// same order); see [`crate::num::sym_eig`].
-pub fn sym_eigen(n: usize, a: &[f64]) -> Result<(Vec<f64>, Vec<f64>), RemainderError> {
-    Ok(crate::num::sym_eig(n, a)?)
+/// Largest eigenvalue of a symmetric matrix.
+pub fn lambda_max(a: impl Dense) -> Result<f64, RemainderError> {
+    Ok(sym_eigen(a)?.0.last().copied().unwrap_or(0.0))
 }
 
-/// Largest eigenvalue of a symmetric n x n matrix.
-pub fn lambda_max(n: usize, a: &[f64]) -> Result<f64, RemainderError> {
-    Ok(sym_eigen(n, a)?.0.last().copied().unwrap_or(0.0))
+/// M M' (faer's product).
+pub fn gram(m: impl Dense) -> Mat<f64> {
+    let m = m.as_mat_ref();
+    m * m.transpose()
 }
 
-/// M M' for an r x c matrix.
-pub fn gram(m: &Matrix) -> Vec<f64> {
-    let n = m.rows;
-    sym_from(n, |i, j| {
-        m.row(i)
-            .iter()
-            .zip(m.row(j))
-            .map(|(a, b)| a * b)
-            .sum::<f64>()
-    })
-}
-
-/// An orthonormal basis (columns, T x rank, as a list of columns) of the row
+/// An orthonormal basis (the columns of a T x rank matrix) of the row
 /// space of `w` (p x T); see [`crate::num::row_basis`]. Returns (basis, rank).
-pub fn row_space_basis(w: &Matrix, rtol: f64) -> Result<(Vec<Vec<f64>>, usize), RemainderError> {
-    let rows: Vec<Vec<f64>> = (0..w.rows).map(|i| w.row(i).to_vec()).collect();
-    Ok(crate::num::row_basis(&rows, w.cols, rtol)?)
+pub fn row_space_basis(w: impl Dense, rtol: f64) -> Result<(Mat<f64>, usize), RemainderError> {
+    let q = crate::num::row_basis(w, rtol)?;
+    let rank = q.ncols();
+    Ok((q, rank))
 }
 
-fn check_finite(name: &'static str, m: &Matrix) -> Result<(), RemainderError> {
-    for i in 0..m.rows {
-        for j in 0..m.cols {
-            if !m.get(i, j).is_finite() {
+fn check_finite(name: &'static str, m: MatRef<'_, f64>) -> Result<(), RemainderError> {
+    for j in 0..m.ncols() {
+        for i in 0..m.nrows() {
+            if !m[(i, j)].is_finite() {
                 return Err(RemainderError::NotFinite {
                     name,
                     row: i,
@@ -285,90 +314,83 @@ fn check_finite(name: &'static str, m: &Matrix) -> Result<(), RemainderError> {
     Ok(())
 }
 
-/// L = X1 Pi X1' (n x n, row-major) and the rank of W0 = [X0; U0].
+/// L = X1 Pi X1' (n x n) and the rank of W0 = [X0; U0].
 pub fn projected_gram(
-    x1: &Matrix,
-    x0: &Matrix,
-    u0: &Matrix,
-) -> Result<(Vec<f64>, usize), RemainderError> {
-    let t = x1.cols;
-    if x0.cols != t || u0.cols != t {
+    x1: impl Dense,
+    x0: impl Dense,
+    u0: impl Dense,
+) -> Result<(Mat<f64>, usize), RemainderError> {
+    let (x1, x0, u0) = (x1.as_mat_ref(), x0.as_mat_ref(), u0.as_mat_ref());
+    let t = x1.ncols();
+    if x0.ncols() != t || u0.ncols() != t {
         return Err(RemainderError::Shape(format!(
             "X1, X0, U0 need the same number of samples (columns): {}, {}, {}",
-            x1.cols, x0.cols, u0.cols
+            x1.ncols(),
+            x0.ncols(),
+            u0.ncols()
         )));
     }
-    if x0.rows != x1.rows {
+    if x0.nrows() != x1.nrows() {
         return Err(RemainderError::Shape(format!(
             "X1 has {} rows but X0 has {}",
-            x1.rows, x0.rows
+            x1.nrows(),
+            x0.nrows()
         )));
     }
     check_finite("X1", x1)?;
     check_finite("X0", x0)?;
     check_finite("U0", u0)?;
-    let mut w0 = Matrix::zeros(x0.rows + u0.rows, t);
-    for j in 0..t {
-        for i in 0..x0.rows {
-            w0.set(i, j, x0.get(i, j));
+    let n = x0.nrows();
+    let w0 = Mat::from_fn(n + u0.nrows(), t, |i, j| {
+        if i < n {
+            x0[(i, j)]
+        } else {
+            u0[(i - n, j)]
         }
-        for i in 0..u0.rows {
-            w0.set(x0.rows + i, j, u0.get(i, j));
-        }
-    }
-    let (basis, rank) = row_space_basis(&w0, RANK_RTOL)?;
+    });
+    let (q, rank) = row_space_basis(&w0, RANK_RTOL)?;
     if rank >= t {
         // Pi = 0: the data say nothing about the remainder.
-        return Ok((vec![0.0; x1.rows * x1.rows], rank));
+        return Ok((Mat::zeros(x1.nrows(), x1.nrows()), rank));
     }
     // Z = X1 Pi = X1 - (X1 Q) Q', computed directly so that L = Z Z' is
     // positive semidefinite by construction (no cancellation in a difference
     // of Gram matrices).
-    let mut z = x1.clone();
-    for q in &basis {
-        for i in 0..x1.rows {
-            let c: f64 = x1.row(i).iter().zip(q).map(|(a, b)| a * b).sum();
-            for (k, qk) in q.iter().enumerate() {
-                let v = z.get(i, k) - c * qk;
-                z.set(i, k, v);
-            }
-        }
-    }
+    let z = x1 - (x1 * &q) * q.transpose();
     Ok((gram(&z), rank))
 }
 
 /// The data-only test of the assumed bound R R' <= DR DR' (`dr` is n x q;
 /// for the structured case pass DR = E DD).
 pub fn remainder_test(
-    x1: &Matrix,
-    x0: &Matrix,
-    u0: &Matrix,
-    dr: &Matrix,
+    x1: impl Dense,
+    x0: impl Dense,
+    u0: impl Dense,
+    dr: impl Dense,
 ) -> Result<RemainderTest, RemainderError> {
-    let n = x1.rows;
-    if dr.rows != n {
+    let (x1, dr) = (x1.as_mat_ref(), dr.as_mat_ref());
+    let n = x1.nrows();
+    if dr.nrows() != n {
         return Err(RemainderError::Shape(format!(
             "DR has {} rows but the state has {n}",
-            dr.rows
+            dr.nrows()
         )));
     }
     check_finite("DR", dr)?;
     let (l, rank) = projected_gram(x1, x0, u0)?;
     let m = gram(dr);
-    let lower_bound = lambda_max(n, &l)?.max(0.0);
-    let assumed = lambda_max(n, &m)?.max(0.0);
-    let x1_norm = x1.data.iter().map(|v| v * v).sum::<f64>().sqrt();
-    let rounding = (64.0 * f64::EPSILON * x1_norm).powi(2);
+    let lower_bound = lambda_max(&l)?.max(0.0);
+    let assumed = lambda_max(&m)?.max(0.0);
+    let rounding = (64.0 * f64::EPSILON * x1.norm_l2()).powi(2);
     let tolerance =
         (EIG_RTOL * lower_bound + ASSUMED_RTOL * assumed + rounding).max(f64::MIN_POSITIVE);
-    let diff: Vec<f64> = m.iter().zip(&l).map(|(a, b)| a - b).collect();
-    let margin = sym_eigen(n, &diff)?.0.first().copied().unwrap_or(0.0);
+    let margin = sym_eigen(&m - &l)?.0.first().copied().unwrap_or(0.0);
     let verdict = if margin < -tolerance {
         Verdict::FalsifiedByTheData
     } else {
         Verdict::Consistent
     };
-    let smallest_scaling = scaling(n, &l, &m, lower_bound, rounding)?;
+    let smallest_scaling = scaling(l.as_ref(), m.as_ref(), lower_bound, rounding)?;
     Ok(RemainderTest {
         lower_bound,
         assumed,
@@ -377,8 +399,8 @@ pub fn remainder_test(
         verdict,
         smallest_scaling,
         rank_w0: rank,
-        complement_dim: x1.cols.saturating_sub(rank),
-        samples: x1.cols,
+        complement_dim: x1.ncols().saturating_sub(rank),
+        samples: x1.ncols(),
         true_remainder: None,
         true_bound_margin: None,
     })
@@ -389,77 +411,54 @@ pub fn remainder_test(
 /// lambda_max(D^-1/2 U_r' L U_r D^-1/2) when L vanishes outside range(U_r),
 /// else infinite.
 fn scaling(
-    n: usize,
-    l: &[f64],
-    m: &[f64],
+    l: MatRef<'_, f64>,
+    m: MatRef<'_, f64>,
     l_max: f64,
     rounding: f64,
 ) -> Result<Scaling, RemainderError> {
-    let (mu, u) = sym_eigen(n, m)?;
+    let n = m.nrows();
+    let (mu, u) = sym_eigen(m)?;
     let mu_max = mu.last().copied().unwrap_or(0.0);
     let range: Vec<usize> = (0..n)
         .filter(|&k| mu[k] > 1e-12 * mu_max && mu[k] > 0.0)
         .collect();
     // L restricted to the complement of range(M): P L P, P = I - U_r U_r'.
-    let mut p = sym_from(n, |i, j| if i == j { 1.0 } else { 0.0 });
-    for &k in &range {
-        for i in 0..n {
-            for j in 0..n {
-                p[i * n + j] -= u[i * n + k] * u[j * n + k];
-            }
-        }
-    }
-    let pl = matmul(n, &p, l);
-    let plp = matmul(n, &pl, &p);
-    let outside = lambda_max(n, &plp)?;
+    let u_r = Mat::from_fn(n, range.len(), |i, c| u[(i, range[c])]);
+    let p = Mat::<f64>::identity(n, n) - &u_r * u_r.transpose();
+    let outside = lambda_max(&p * l * &p)?;
     if outside > EIG_RTOL * l_max + rounding && outside > 0.0 {
         return Ok(Scaling::Infinite { outside });
     }
     if range.is_empty() {
         return Ok(Scaling::Finite { s: 0.0 });
     }
-    let r = range.len();
-    let s_mat = sym_from(r, |a, b| {
-        let (ka, kb) = (range[a], range[b]);
-        let mut v = 0.0;
-        for i in 0..n {
-            for j in 0..n {
-                v += u[i * n + ka] * l[i * n + j] * u[j * n + kb];
-            }
-        }
-        v / (mu[ka] * mu[kb]).sqrt()
-    });
+    // D^-1/2 U_r' L U_r D^-1/2 with D = diag(mu on the range).
+    let w = Mat::from_fn(n, range.len(), |i, c| u_r[(i, c)] / mu[range[c]].sqrt());
     Ok(Scaling::Finite {
-        s: lambda_max(r, &s_mat)?.max(0.0).sqrt(),
+        s: lambda_max(w.transpose() * l * &w)?.max(0.0).sqrt(),
     })
 }
 
-use crate::num::matmul;
-
 /// R = X1 - A X0 - B U0 (n x T).
-pub fn true_remainder(x1: &Matrix, x0: &Matrix, u0: &Matrix, a: &Matrix, b: &Matrix) -> Matrix {
-    let mut r = x1.clone();
-    for i in 0..x1.rows {
-        for k in 0..x1.cols {
-            let mut v = r.get(i, k);
-            for j in 0..a.cols {
-                v -= a.get(i, j) * x0.get(j, k);
-            }
-            for j in 0..b.cols {
-                v -= b.get(i, j) * u0.get(j, k);
-            }
-            r.set(i, k, v);
-        }
-    }
-    r
+pub fn true_remainder(
+    x1: impl Dense,
+    x0: impl Dense,
+    u0: impl Dense,
+    a: impl Dense,
+    b: impl Dense,
+) -> Mat<f64> {
+    let (x1, x0, u0) = (x1.as_mat_ref(), x0.as_mat_ref(), u0.as_mat_ref());
+    let (a, b) = (a.as_mat_ref(), b.as_mat_ref());
+    x1 - a * x0 - b * u0
 }
 
 /// The test on a design data set, with the true lambda_max(R R') from the
 /// analytic A, B the data set carries (simulation only).
 pub fn remainder_test_design(
     data: &DesignData,
-    dr: &Matrix,
+    dr: impl Dense,
 ) -> Result<RemainderTest, RemainderError> {
+    let dr = dr.as_mat_ref();
     let mut t = remainder_test(&data.x1, &data.x0, &data.u0, dr)?;
     let r = true_remainder(&data.x1, &data.x0, &data.u0, &data.a, &data.b);
     t.set_true_remainder(&r, dr)?;
@@ -478,13 +477,13 @@ mod tests {
 
     #[test]
     fn sym_eigen_reconstructs() {
-        let a = [4.0, 1.0, 0.5, 1.0, 3.0, -0.2, 0.5, -0.2, 1.0];
-        let (w, v) = sym_eigen(3, &a).unwrap();
+        let a = Matrix::from_rows(&[[4.0, 1.0, 0.5], [1.0, 3.0, -0.2], [0.5, -0.2, 1.0]]);
+        let (w, v) = sym_eigen(&a).unwrap();
         assert!(w[0] <= w[1] && w[1] <= w[2]);
         for i in 0..3 {
             for j in 0..3 {
-                let r: f64 = (0..3).map(|k| v[i * 3 + k] * w[k] * v[j * 3 + k]).sum();
-                assert!((r - a[i * 3 + j]).abs() < 1e-12, "({i},{j})");
+                let r: f64 = (0..3).map(|k| v[(i, k)] * w[k] * v[(j, k)]).sum();
+                assert!((r - a.get(i, j)).abs() < 1e-12, "({i},{j})");
             }
         }
         let tr: f64 = w.iter().sum();
@@ -501,10 +500,11 @@ mod tests {
         ]);
         let (q, rank) = row_space_basis(&w, RANK_RTOL).unwrap();
         assert_eq!(rank, 2);
-        for a in &q {
-            for b in &q {
-                let d: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
-                assert!((d.abs() - if std::ptr::eq(a, b) { 1.0 } else { 0.0 }).abs() < 1e-12);
+        let qtq = q.transpose() * &q;
+        for a in 0..rank {
+            for b in 0..rank {
+                let want = if a == b { 1.0 } else { 0.0 };
+                assert!((qtq[(a, b)] - want).abs() < 1e-12);
             }
         }
     }

@@ -31,6 +31,7 @@ use crate::plant::abc::{clarke, inverse_clarke, inverse_park, power_alpha_beta};
 use crate::plant::grid::park;
 use crate::plant::switched::{GridSide, DER_STATES, I_O};
 use crate::plant::{Pll, PllState};
+use faer::c64;
 use std::ops::{Add, Div, Mul, Sub};
 
 /// Size of the combined state: converter (10) + 3 buses + 3 lines + grid
@@ -46,9 +47,6 @@ pub const I_SRC: usize = I_LINE + 6;
 pub const I_LOAD: usize = I_SRC + 2;
 /// Index of the grid source angle.
 pub const THETA_G: usize = I_LOAD + 6;
-
-/// Complex phasors (num-complex, through faer).
-pub type Cx = faer::complex::Complex<f64>;
 
 /// A series R, L branch.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -268,12 +266,12 @@ impl Network {
         x: &mut [f64; N],
         i_der: [f64; 2],
         delta: f64,
-    ) -> [Cx; 3] {
+    ) -> [c64; 3] {
         let w = self.omega;
-        let y_of = |b: Branch| Cx::new(1.0, 0.0).div(Cx::new(b.r, w * b.l));
-        let mut ymat = [[Cx::default(); 3]; 3];
+        let y_of = |b: Branch| c64::new(1.0, 0.0).div(c64::new(b.r, w * b.l));
+        let mut ymat = [[c64::default(); 3]; 3];
         for k in 0..3 {
-            ymat[k][k] = Cx::new(0.0, w * self.c_bus[k]);
+            ymat[k][k] = c64::new(0.0, w * self.c_bus[k]);
             if let Some(d) = self.loads[k] {
                 ymat[k][k] = ymat[k][k].add(y_of(d));
             }
@@ -287,20 +285,20 @@ impl Network {
         }
         let ys = y_of(self.source);
         ymat[2][2] = ymat[2][2].add(ys);
-        let e = Cx::new(self.e_source, 0.0);
+        let e = c64::new(self.e_source, 0.0);
         let nominal = self.params.v_peak();
-        let mut v = [Cx::new(nominal, 0.0); 3];
+        let mut v = [c64::new(nominal, 0.0); 3];
         let p_w = self.params.wind_power(0.0);
         let mut i_w = [0.0; 2];
         for _ in 0..50 {
             // DER: i_o = (i_od + j i_oq) e^{j theta_s}, theta_s = angle(v1) - delta.
             let th_s = v[0].arg() - delta;
-            let i1 = Cx::new(i_der[0], i_der[1])
-                .mul(Cx::from_polar(1.0, th_s))
+            let i1 = c64::new(i_der[0], i_der[1])
+                .mul(c64::from_polar(1.0, th_s))
                 .scale(1.0 / self.ratio);
             let vd = v[1].norm();
             i_w = [p_w / (1.5 * vd), -self.params.wind_q / (1.5 * vd)];
-            let i2 = Cx::new(i_w[0], i_w[1]).mul(Cx::from_polar(1.0, v[1].arg()));
+            let i2 = c64::new(i_w[0], i_w[1]).mul(c64::from_polar(1.0, v[1].arg()));
             let rhs = [i1, i2, ys.mul(e)];
             v = solve3(ymat, rhs);
         }
@@ -308,7 +306,7 @@ impl Network {
             x[V_BUS + 2 * k] = v[k].re;
             x[V_BUS + 2 * k + 1] = v[k].im;
             if let Some(d) = self.loads[k] {
-                let i = v[k].div(Cx::new(d.r, w * d.l));
+                let i = v[k].div(c64::new(d.r, w * d.l));
                 x[I_LOAD + 2 * k] = i.re;
                 x[I_LOAD + 2 * k + 1] = i.im;
             }
@@ -316,7 +314,7 @@ impl Network {
         for (j, l) in self.lines.iter().enumerate() {
             let i = v[l.from]
                 .sub(v[l.to])
-                .div(Cx::new(l.series.r, w * l.series.l));
+                .div(c64::new(l.series.r, w * l.series.l));
             x[I_LINE + 2 * j] = i.re;
             x[I_LINE + 2 * j + 1] = i.im;
         }
@@ -338,7 +336,7 @@ impl Network {
 
 /// Solve the complex 3 x 3 system Y v = b (Gaussian elimination with partial
 /// pivoting; Y is a diagonally dominant nodal admittance matrix here).
-fn solve3(mut a: [[Cx; 3]; 3], mut b: [Cx; 3]) -> [Cx; 3] {
+fn solve3(mut a: [[c64; 3]; 3], mut b: [c64; 3]) -> [c64; 3] {
     for c in 0..3 {
         let p = (c..3)
             .max_by(|&i, &j| a[i][c].norm().total_cmp(&a[j][c].norm()))
@@ -353,7 +351,7 @@ fn solve3(mut a: [[Cx; 3]; 3], mut b: [Cx; 3]) -> [Cx; 3] {
             b[r] = b[r].sub(f.mul(b[c]));
         }
     }
-    let mut v = [Cx::default(); 3];
+    let mut v = [c64::default(); 3];
     for r in (0..3).rev() {
         let mut s = b[r];
         for k in r + 1..3 {

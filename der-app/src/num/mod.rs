@@ -1,10 +1,16 @@
 //! Numerics below the models: the RK4 step and thin faer wrappers for the
-//! small dense eigenvalue problems of the design and validation. Imports
-//! nothing from the crate.
+//! small dense eigenvalue problems of the design and validation
+//! (eigenvalues as faer's `c64`). Imports nothing from the crate.
 
 pub mod rk4;
 
-use faer::{Mat, Side};
+use faer::mat::AsMatRef;
+use faer::{c64, Mat, MatRef, Side};
+
+/// A dense real matrix that faer can view: faer's `Mat` and `MatRef` (and
+/// references to them) and the crate's row-major data matrix.
+pub trait Dense: AsMatRef<T = f64, Rows = usize, Cols = usize> {}
+impl<M: AsMatRef<T = f64, Rows = usize, Cols = usize>> Dense for M {}
 
 /// A dense eigenvalue or singular value problem that faer did not solve
 /// (the iteration did not converge; only non-finite input does that).
@@ -12,110 +18,89 @@ use faer::{Mat, Side};
 #[error("the {0} did not converge")]
 pub struct NoConvergence(pub &'static str);
 
-/// Eigen-decomposition of a symmetric n x n matrix (row-major, symmetrised
-/// against rounding in the caller's products) by faer: (eigenvalues
-/// ascending, eigenvectors as the columns of a row-major n x n matrix, in
-/// the same order).
-pub fn sym_eig(n: usize, a: &[f64]) -> Result<(Vec<f64>, Vec<f64>), NoConvergence> {
-    if a.len() != n * n || a.iter().any(|v| !v.is_finite()) {
-        return Err(NoConvergence("symmetric eigendecomposition"));
-    }
-    let m = Mat::<f64>::from_fn(n, n, |i, j| 0.5 * (a[i * n + j] + a[j * n + i]));
-    let evd = m
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|_| NoConvergence("symmetric eigendecomposition"))?;
-    let s = evd.S().column_vector();
-    let u = evd.U();
-    let values = (0..n).map(|i| s[i]).collect();
-    let mut vectors = vec![0.0; n * n];
-    for i in 0..n {
-        for j in 0..n {
-            vectors[i * n + j] = u[(i, j)];
-        }
-    }
-    Ok((values, vectors))
+fn all_finite(m: MatRef<'_, f64>) -> bool {
+    (0..m.ncols()).all(|j| (0..m.nrows()).all(|i| m[(i, j)].is_finite()))
 }
 
-/// An orthonormal basis (as a list of columns of length `t`) of the span of
-/// `rows` (each of length `t`), by faer's thin SVD of the matrix whose
-/// columns are the rows scaled to unit norm (the span does not change; zero
-/// rows are dropped). Singular values at most `rtol` times the largest count
-/// as zero. Returns (basis, rank).
-pub fn row_basis(
-    rows: &[Vec<f64>],
-    t: usize,
-    rtol: f64,
-) -> Result<(Vec<Vec<f64>>, usize), NoConvergence> {
-    let cols: Vec<Vec<f64>> = rows
-        .iter()
-        .filter_map(|r| {
-            let nrm = r.iter().map(|x| x * x).sum::<f64>().sqrt();
-            (nrm > 0.0).then(|| r.iter().map(|x| x / nrm).collect())
-        })
-        .collect();
-    if cols.is_empty() {
-        return Ok((Vec::new(), 0));
+/// Eigen-decomposition of a symmetric n x n matrix (symmetrised against
+/// rounding in the caller's products) by faer: (eigenvalues ascending,
+/// eigenvectors as the columns of an n x n matrix, in the same order).
+pub fn sym_eig(a: impl Dense) -> Result<(Vec<f64>, Mat<f64>), NoConvergence> {
+    let a = a.as_mat_ref();
+    let n = a.nrows();
+    let fail = NoConvergence("symmetric eigendecomposition");
+    if a.ncols() != n || !all_finite(a) {
+        return Err(fail);
     }
-    let m = Mat::<f64>::from_fn(t, cols.len(), |i, j| cols[j][i]);
+    let m = Mat::<f64>::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
+    let evd = m.self_adjoint_eigen(Side::Lower).map_err(|_| fail)?;
+    let s = evd.S().column_vector();
+    Ok(((0..n).map(|i| s[i]).collect(), evd.U().to_owned()))
+}
+
+/// An orthonormal basis of the row space of `w` (p x t), as the columns of
+/// a t x rank matrix, by faer's thin SVD of the matrix whose columns are
+/// the rows of `w` scaled to unit norm (the span does not change; zero rows
+/// are dropped). Singular values at most `rtol` times the largest count as
+/// zero.
+pub fn row_basis(w: impl Dense, rtol: f64) -> Result<Mat<f64>, NoConvergence> {
+    let w = w.as_mat_ref();
+    let t = w.ncols();
+    let rows: Vec<(usize, f64)> = (0..w.nrows())
+        .map(|i| (i, w.row(i).norm_l2()))
+        .filter(|&(_, nrm)| nrm > 0.0)
+        .collect();
+    if rows.is_empty() {
+        return Ok(Mat::zeros(t, 0));
+    }
+    let m = Mat::<f64>::from_fn(t, rows.len(), |i, j| w[(rows[j].0, i)] / rows[j].1);
     let svd = m
         .thin_svd()
         .map_err(|_| NoConvergence("singular value decomposition"))?;
     let s = svd.S().column_vector();
     let u = svd.U();
-    let k = s.nrows();
-    let smax = (0..k).map(|i| s[i]).fold(0.0, f64::max);
-    let basis: Vec<Vec<f64>> = (0..k)
+    let smax = (0..s.nrows()).map(|i| s[i]).fold(0.0, f64::max);
+    let keep: Vec<usize> = (0..s.nrows())
         .filter(|&j| s[j] > rtol * smax && s[j] > 0.0)
-        .map(|j| (0..t).map(|i| u[(i, j)]).collect())
         .collect();
-    let rank = basis.len();
-    Ok((basis, rank))
+    Ok(Mat::from_fn(t, keep.len(), |i, c| u[(i, keep[c])]))
 }
 
-/// A B for n x n row-major matrices, by faer.
-pub fn matmul(n: usize, a: &[f64], b: &[f64]) -> Vec<f64> {
-    let am = Mat::<f64>::from_fn(n, n, |i, j| a[i * n + j]);
-    let bm = Mat::<f64>::from_fn(n, n, |i, j| b[i * n + j]);
-    let c = &am * &bm;
-    let mut out = vec![0.0; n * n];
-    for i in 0..n {
-        for j in 0..n {
-            out[i * n + j] = c[(i, j)];
-        }
-    }
+/// Eigenvalues of a real square matrix by faer's real Schur form, sorted
+/// by real part, then imaginary part (a real eigenvalue has im exactly 0).
+/// NaN entries when the iteration does not converge (a matrix with
+/// non-finite entries) or the matrix is not square, which no stability
+/// test accepts.
+pub fn eig(m: impl Dense) -> Vec<c64> {
+    let m = m.as_mat_ref();
+    let nan = || vec![c64::new(f64::NAN, f64::NAN); m.nrows()];
+    let mut out = if m.nrows() == m.ncols() && all_finite(m) {
+        m.eigenvalues().unwrap_or_else(|_| nan())
+    } else {
+        nan()
+    };
+    out.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
     out
 }
 
-/// Eigenvalues (re, im) of A + B K for n = 3, m = 2 (in simulation, where the
-/// analytic A, B of eq. (13) are known), by the characteristic polynomial.
+/// Eigenvalues of A + B K for n = 3, m = 2 (in simulation, where the
+/// analytic A, B of eq. (13) are known), sorted as [`eig`] sorts them.
 pub fn closed_loop_eigenvalues(
     a: &[[f64; 3]; 3],
     b: &[[f64; 2]; 3],
     k: &[[f64; 3]; 2],
-) -> [(f64, f64); 3] {
-    let mut m = *a;
-    for i in 0..3 {
-        for j in 0..3 {
-            m[i][j] += b[i][0] * k[0][j] + b[i][1] * k[1][j];
-        }
-    }
-    eigenvalues_3x3(&m)
+) -> [c64; 3] {
+    let a = Mat::<f64>::from_fn(3, 3, |i, j| a[i][j]);
+    let b = Mat::<f64>::from_fn(3, 2, |i, j| b[i][j]);
+    let k = Mat::<f64>::from_fn(2, 3, |i, j| k[i][j]);
+    let ev = eig(a + b * k);
+    [ev[0], ev[1], ev[2]]
 }
 
-/// Eigenvalues of a real 3 x 3 matrix by faer's real Schur form, as
-/// (re, im) sorted by real part, then imaginary part (real eigenvalues have
-/// im exactly 0). NaN entries when the iteration does not converge (a
-/// matrix with non-finite entries), which no stability test accepts.
-pub fn eigenvalues_3x3(m: &[[f64; 3]; 3]) -> [(f64, f64); 3] {
-    let a = faer::Mat::<f64>::from_fn(3, 3, |i, j| m[i][j]);
-    let mut out = [(f64::NAN, f64::NAN); 3];
-    if m.iter().flatten().all(|v| v.is_finite()) {
-        if let Ok(ev) = a.eigenvalues() {
-            for (o, z) in out.iter_mut().zip(&ev) {
-                *o = (z.re, z.im);
-            }
-        }
-    }
-    out.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)));
-    out
+/// Eigenvalues as `[re, im]` pairs (their JSON form), `null` when absent.
+pub fn serialize_eigenvalues<S: serde::Serializer>(
+    ev: &Option<[c64; 3]>,
+    s: S,
+) -> Result<S::Ok, S::Error> {
+    serde::Serialize::serialize(&ev.map(|e| e.map(|z| [z.re, z.im])), s)
 }

@@ -16,6 +16,7 @@
 
 use super::{Input, State, OMEGA_S, V_S};
 use crate::params::{FilterParams, PlantParams};
+use faer::c64;
 use std::ops::{Add, Div, Mul, Sub};
 
 /// Number of states of the filtered model.
@@ -48,9 +49,6 @@ pub const FILTERED_STATES: [(&str, &str); N_FILTERED] = [
     ("i_oq", "A"),
     ("delta", "rad"),
 ];
-
-/// Complex phasors (num-complex, through faer).
-type Cx = faer::complex::Complex<f64>;
 
 /// The filtered model: filter, grid impedance and the grid source.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -117,11 +115,11 @@ impl FilteredModel {
     /// i_c = i_o + j omega C_f v_o. It is the model's steady state when y is one.
     pub fn state_from_output(&self, y: &State, omega: f64) -> FilteredState {
         let f = self.filter;
-        let i_o = Cx::new(y[0], y[1]);
-        let v_g = Cx::new(self.vg * y[2].cos(), self.vg * y[2].sin());
-        let z_g = Cx::new(f.r_g, omega * f.l_g);
+        let i_o = c64::new(y[0], y[1]);
+        let v_g = c64::new(self.vg * y[2].cos(), self.vg * y[2].sin());
+        let z_g = c64::new(f.r_g, omega * f.l_g);
         let v_o = v_g.add(z_g.mul(i_o));
-        let i_c = i_o.add(Cx::new(0.0, omega * f.c_f).mul(v_o));
+        let i_c = i_o.add(c64::new(0.0, omega * f.c_f).mul(v_o));
         [i_c.re, i_c.im, v_o.re, v_o.im, i_o.re, i_o.im, y[2]]
     }
 
@@ -131,12 +129,12 @@ impl FilteredModel {
     pub fn steady_state(&self, u: &Input, delta: f64) -> FilteredState {
         let f = self.filter;
         let w = u[OMEGA_S];
-        let z_c = Cx::new(f.r_c, w * f.l_c);
-        let z_g = Cx::new(f.r_g, w * f.l_g);
-        let y_f = Cx::new(0.0, w * f.c_f);
-        let one = Cx::new(1.0, 0.0);
-        let v_c = Cx::new(u[V_S], 0.0);
-        let v_g = Cx::new(self.vg * delta.cos(), self.vg * delta.sin());
+        let z_c = c64::new(f.r_c, w * f.l_c);
+        let z_g = c64::new(f.r_g, w * f.l_g);
+        let y_f = c64::new(0.0, w * f.c_f);
+        let one = c64::new(1.0, 0.0);
+        let v_c = c64::new(u[V_S], 0.0);
+        let v_g = c64::new(self.vg * delta.cos(), self.vg * delta.sin());
         let num = v_c.div(z_c).add(v_g.div(z_g));
         let den = one.div(z_c).add(one.div(z_g)).add(y_f);
         let v_o = num.div(den);

@@ -4,6 +4,7 @@
 
 use crate::design::DesignOutcome;
 use crate::sim::Gain;
+use faer::c64;
 
 /// K as `[[k11, k12, k13], [k21, k22, k23]]` (SI; rows v_s, omega_s;
 /// columns i_od, i_oq, delta), 7 significant digits.
@@ -13,7 +14,8 @@ pub fn gain(k: &Gain) -> String {
 }
 
 /// One eigenvalue: `-17.485` or `-1554.679 - 400.780i`.
-pub fn eigenvalue(re: f64, im: f64) -> String {
+pub fn eigenvalue(z: c64) -> String {
+    let (re, im) = (z.re, z.im);
     if im == 0.0 {
         format!("{re:.3}")
     } else {
@@ -27,9 +29,9 @@ pub fn eigenvalue(re: f64, im: f64) -> String {
 
 /// Eigenvalues, comma-separated, with whether all lie in the open left half
 /// plane: `-98191.818, -81.700, -17.485 (Hurwitz)`.
-pub fn eigenvalues(ev: &[(f64, f64)]) -> String {
-    let list: Vec<String> = ev.iter().map(|&(re, im)| eigenvalue(re, im)).collect();
-    let stable = ev.iter().all(|e| e.0 < 0.0);
+pub fn eigenvalues(ev: &[c64]) -> String {
+    let list: Vec<String> = ev.iter().map(|&z| eigenvalue(z)).collect();
+    let stable = ev.iter().all(|z| z.re < 0.0);
     format!(
         "{} ({})",
         list.join(", "),
@@ -102,12 +104,12 @@ mod tests {
         );
         assert_eq!(
             eigenvalues(&[
-                (-1554.6794, -400.7804),
-                (-1554.6794, 400.7804),
-                (-126.5923, 0.0)
+                c64::new(-1554.6794, -400.7804),
+                c64::new(-1554.6794, 400.7804),
+                c64::new(-126.5923, 0.0)
             ]),
             "-1554.679 - 400.780i, -1554.679 + 400.780i, -126.592 (Hurwitz)"
         );
-        assert_eq!(eigenvalues(&[(1.0, 0.0)]), "1.000 (NOT Hurwitz)");
+        assert_eq!(eigenvalues(&[c64::new(1.0, 0.0)]), "1.000 (NOT Hurwitz)");
     }
 }

@@ -597,7 +597,7 @@ pub struct RunFigures {
     pub status: SimStatus,
     /// eig(A' + B' K) of the changed plant at the set-point's equilibrium for
     /// the K in force after the switch (or K0).
-    pub eigenvalues: [(f64, f64); 3],
+    pub eigenvalues: [faer::c64; 3],
     /// Time from the change until the currents stay within 2 % of max |xe|
     /// of the value they reach before the window (s).
     pub settling_after_change: Option<f64>,
@@ -819,7 +819,7 @@ pub fn run_adapt(
     })
 }
 
-fn eig_text(ev: &[(f64, f64); 3]) -> String {
+fn eig_text(ev: &[faer::c64; 3]) -> String {
     format::eigenvalues(ev)
 }
 

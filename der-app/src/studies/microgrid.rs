@@ -137,7 +137,7 @@ pub fn run_study(cfg: &Config, settings: &StudySettings) -> Result<MicrogridStud
         None => {
             let (am, bm) = LumpedModel::new(cfg.plant).linearize(&eq.xe, &eq.ue);
             let ev = crate::num::closed_loop_eigenvalues(&am, &bm, &k);
-            let slowest = ev.iter().map(|e| -e.0).fold(f64::INFINITY, f64::min);
+            let slowest = ev.iter().map(|e| -e.re).fold(f64::INFINITY, f64::min);
             if !(slowest.is_finite() && slowest > 0.0) {
                 return Err(StudyError::Setting {
                     setting: "k",

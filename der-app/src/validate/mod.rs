@@ -30,7 +30,7 @@ use crate::sim::{
 };
 use serde::Serialize;
 
-pub use crate::num::{closed_loop_eigenvalues, eigenvalues_3x3};
+pub use crate::num::closed_loop_eigenvalues;
 
 /// A validation run that could not be set up.
 #[derive(Debug, thiserror::Error)]
