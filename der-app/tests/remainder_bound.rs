@@ -68,7 +68,7 @@ fn lower_bound_never_exceeds_the_true_remainder() {
     for seed in 0..20 {
         let t = 6 + (seed as usize * 7) % 60;
         let s = synthetic(seed, t, 50.0, 0.0);
-        let rt = remainder_test(&s.x1, &s.x0, &s.u0, &paper_dr(1.0)).expect("test");
+        let rt = remainder_test(&s.x1, &s.x0, &s.u0, paper_dr(1.0)).expect("test");
         let tr = truth(&s);
         assert!(
             rt.lower_bound <= tr * (1.0 + 1e-9),
@@ -96,10 +96,10 @@ fn verdict_and_smallest_scaling_behave() {
     let s = synthetic(7, 50, 20.0, 0.0);
     let tr = truth(&s);
     // A bound that holds: DR DR' = (1.01 lambda_max(R R')) E E' >= R R'.
-    let ok = remainder_test(&s.x1, &s.x0, &s.u0, &paper_dr((1.01 * tr).sqrt())).expect("test");
+    let ok = remainder_test(&s.x1, &s.x0, &s.u0, paper_dr((1.01 * tr).sqrt())).expect("test");
     assert_eq!(ok.verdict, Verdict::Consistent, "{}", ok.describe());
     // A bound far too small: the data prove it false.
-    let small = remainder_test(&s.x1, &s.x0, &s.u0, &paper_dr(1e-2 * tr.sqrt())).expect("test");
+    let small = remainder_test(&s.x1, &s.x0, &s.u0, paper_dr(1e-2 * tr.sqrt())).expect("test");
     assert_eq!(
         small.verdict,
         Verdict::FalsifiedByTheData,
@@ -112,16 +112,10 @@ fn verdict_and_smallest_scaling_behave() {
     assert!(factor > 1.0);
     // s DR is just not falsified, 0.99 s DR is.
     let scale = 1e-2 * tr.sqrt();
-    let at = remainder_test(
-        &s.x1,
-        &s.x0,
-        &s.u0,
-        &paper_dr(factor * scale * (1.0 + 1e-6)),
-    )
-    .expect("test");
+    let at =
+        remainder_test(&s.x1, &s.x0, &s.u0, paper_dr(factor * scale * (1.0 + 1e-6))).expect("test");
     assert_eq!(at.verdict, Verdict::Consistent, "{}", at.describe());
-    let below =
-        remainder_test(&s.x1, &s.x0, &s.u0, &paper_dr(0.99 * factor * scale)).expect("test");
+    let below = remainder_test(&s.x1, &s.x0, &s.u0, paper_dr(0.99 * factor * scale)).expect("test");
     assert_eq!(below.verdict, Verdict::FalsifiedByTheData);
     // The scaled bound never exceeds the truth's: s^2 lambda(DR DR') <= lambda_max(R R').
     assert!(factor * factor * scale * scale <= tr * (1.0 + 1e-9));
@@ -130,7 +124,7 @@ fn verdict_and_smallest_scaling_behave() {
 #[test]
 fn remainder_in_the_delta_row_is_outside_the_structured_bound() {
     let s = synthetic(3, 50, 20.0, 5.0);
-    let rt = remainder_test(&s.x1, &s.x0, &s.u0, &paper_dr(1e6)).expect("test");
+    let rt = remainder_test(&s.x1, &s.x0, &s.u0, paper_dr(1e6)).expect("test");
     assert!(
         matches!(rt.smallest_scaling, Scaling::Infinite { .. }),
         "{}",
@@ -148,7 +142,7 @@ fn remainder_in_the_delta_row_is_outside_the_structured_bound() {
 #[test]
 fn linear_data_have_no_remainder_to_find() {
     let s = synthetic(5, 30, 0.0, 0.0);
-    let rt = remainder_test(&s.x1, &s.x0, &s.u0, &paper_dr(1e-6)).expect("test");
+    let rt = remainder_test(&s.x1, &s.x0, &s.u0, paper_dr(1e-6)).expect("test");
     assert_eq!(rt.verdict, Verdict::Consistent, "{}", rt.describe());
     // Rounding of entries near 1e4 only.
     assert!(rt.lower_bound < 1e-12, "{}", rt.describe());
@@ -157,7 +151,7 @@ fn linear_data_have_no_remainder_to_find() {
 #[test]
 fn too_few_samples_carry_no_information() {
     let s = synthetic(2, 5, 20.0, 0.0);
-    let rt = remainder_test(&s.x1, &s.x0, &s.u0, &paper_dr(1e-6)).expect("test");
+    let rt = remainder_test(&s.x1, &s.x0, &s.u0, paper_dr(1e-6)).expect("test");
     assert_eq!(rt.complement_dim, 0);
     assert_eq!(rt.lower_bound, 0.0);
     assert!(rt.describe().contains("no information"));
@@ -171,7 +165,7 @@ fn shape_and_value_errors_are_reported() {
     assert!(e.to_string().contains("DR has 2 rows"), "{e}");
     let mut x1 = s.x1.clone();
     x1.set(1, 4, f64::NAN);
-    let e = remainder_test(&x1, &s.x0, &s.u0, &paper_dr(1.0)).expect_err("NaN");
+    let e = remainder_test(&x1, &s.x0, &s.u0, paper_dr(1.0)).expect_err("NaN");
     assert!(
         e.to_string()
             .contains("X1 has a non-finite entry at (1, 4)"),
@@ -183,7 +177,7 @@ fn shape_and_value_errors_are_reported() {
 fn default_experiment_falsifies_the_papers_unit_bound() {
     // The paper's DR = E (DD = I, SI units) against the default data.
     let data = design_data(&Config::default()).expect("experiment");
-    let rt = remainder_test_design(&data, &paper_dr(1.0)).expect("test");
+    let rt = remainder_test_design(&data, paper_dr(1.0)).expect("test");
     println!("{}", rt.describe());
     let tr = rt.true_remainder.expect("simulation");
     assert!(rt.lower_bound <= tr * (1.0 + 1e-9));
@@ -201,7 +195,7 @@ fn default_experiment_falsifies_the_papers_unit_bound() {
     let Scaling::Finite { s } = rt.smallest_scaling else {
         panic!("{}", rt.describe());
     };
-    let ok = remainder_test_design(&data, &paper_dr(s * 1.001)).expect("test");
+    let ok = remainder_test_design(&data, paper_dr(s * 1.001)).expect("test");
     assert_eq!(certification(true, &ok), Certification::Certified);
     assert_eq!(certification(false, &ok), Certification::NotCertified);
 }
@@ -219,13 +213,7 @@ fn a_remainder_the_data_cannot_see_is_reported_from_the_true_r() {
     }
     // X1 = A X0 + B U0 + G X0: the same data as the plant (A + G, B).
     let zero = Matrix::zeros(3, 40);
-    let gx0 = true_remainder(
-        &zero,
-        &s.x0,
-        &Matrix::zeros(2, 40),
-        &g,
-        &Matrix::zeros(3, 2),
-    );
+    let gx0 = true_remainder(&zero, &s.x0, Matrix::zeros(2, 40), &g, Matrix::zeros(3, 2));
     let mut x1 = s.x1.clone();
     for i in 0..3 {
         for j in 0..40 {

@@ -7,7 +7,7 @@ use der_app::plant::LumpedModel;
 use der_app::sim::SimStatus;
 use der_app::validate::{closed_loop_eigenvalues, validate, ValidationScenario};
 use der_app::{equilibrium, Config};
-use faer::Mat;
+use faer::{c64, Mat};
 use validate_support::{coarse_config, lqr_gain};
 
 #[test]
@@ -90,11 +90,9 @@ fn divergence_is_reported_not_assumed_away() {
     assert!(!r.segments[0].completed);
 }
 
-#[test]
-fn eigenvalues_spanning_four_decades_match_the_characteristic_polynomial() {
-    // A + B K of the paper's program (20) K at the default set-point: the
-    // eigenvalues span -98191 to -17 (they were computed from the
-    // characteristic cubic before faer; printed -98191.818, -81.700, -17.485).
+/// A + B K of the paper's program (20) K at the default set-point (summed
+/// by hand) and its eigenvalues by `closed_loop_eigenvalues` (faer).
+fn papers_closed_loop() -> ([[f64; 3]; 3], [c64; 3]) {
     let cfg = Config::default();
     let eq = equilibrium::from_currents(&cfg.plant, cfg.setpoint.i_d, cfg.setpoint.i_q)
         .expect("equilibrium");
@@ -110,6 +108,15 @@ fn eigenvalues_spanning_four_decades_match_the_characteristic_polynomial() {
             m[i][j] += b[i][0] * k[0][j] + b[i][1] * k[1][j];
         }
     }
+    (m, ev)
+}
+
+#[test]
+fn eigenvalues_spanning_four_decades_match_the_characteristic_polynomial() {
+    // A + B K of the paper's program (20) K at the default set-point: the
+    // eigenvalues span -98191 to -17 (they were computed from the
+    // characteristic cubic before faer; printed -98191.818, -81.700, -17.485).
+    let (m, ev) = papers_closed_loop();
     let tr = m[0][0] + m[1][1] + m[2][2];
     let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
         - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
@@ -138,21 +145,7 @@ fn eigenvalues_spanning_four_decades_match_the_characteristic_polynomial() {
 /// sigma_min(M - lambda I) relative to ||M||.
 #[test]
 fn eigenvalues_spanning_four_decades_match_a_reference() {
-    let cfg = Config::default();
-    let eq = equilibrium::from_currents(&cfg.plant, cfg.setpoint.i_d, cfg.setpoint.i_q)
-        .expect("equilibrium");
-    let (a, b) = LumpedModel::new(cfg.plant).linearize(&eq.xe, &eq.ue);
-    let k = [
-        [-8.101786e-1, -1.514009e1, -1.596893e3],
-        [2.238343e2, 7.460032e2, 8.635831e4],
-    ];
-    let ev = closed_loop_eigenvalues(&a, &b, &k);
-    let mut m = a;
-    for i in 0..3 {
-        for j in 0..3 {
-            m[i][j] += b[i][0] * k[0][j] + b[i][1] * k[1][j];
-        }
-    }
+    let (m, ev) = papers_closed_loop();
     // p(l) = l^3 - c2 l^2 + c1 l - c0 (trace, sum of principal 2x2 minors, det).
     let c2 = m[0][0] + m[1][1] + m[2][2];
     let minor = |i: usize, j: usize| m[i][i] * m[j][j] - m[i][j] * m[j][i];

@@ -682,7 +682,7 @@ fn run_simulate(cli: &Cli, a: &SimulateArgs) -> Result<Outcome, CliError> {
         gain,
     };
     let traj = simulate(&scenario, &mut controller)?;
-    write_atomic(&a.out, &trajectory_csv(&traj, &scenario, &controller.gain))?;
+    write_atomic(&a.out, trajectory_csv(&traj, &scenario, &controller.gain))?;
     let last = traj.records.last();
     let mut s = format!(
         "{} loop, {} plant: {} ({} records written to {})\n",

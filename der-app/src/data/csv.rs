@@ -377,7 +377,7 @@ pub fn parse_data_set(text: &str, origin: &str) -> Result<DataSet, DataError> {
         }
         let fields: Vec<&str> = record.iter().map(str::trim).collect();
         let fail = |column: Option<&str>, message| origin.err(ln, Some(row), column, message);
-        let s = parse_row(&fields, &names, &fail)?;
+        let s = parse_row(&fields, &names, fail)?;
         if let Some(prev) = samples.last() {
             let step = s.t - prev.t;
             if step <= 0.0 {

@@ -300,8 +300,8 @@ pub fn row_space_basis(w: impl Dense, rtol: f64) -> Result<(Mat<f64>, usize), Re
 }
 
 fn check_finite(name: &'static str, m: MatRef<'_, f64>) -> Result<(), RemainderError> {
-    for j in 0..m.ncols() {
-        for i in 0..m.nrows() {
+    for i in 0..m.nrows() {
+        for j in 0..m.ncols() {
             if !m[(i, j)].is_finite() {
                 return Err(RemainderError::NotFinite {
                     name,

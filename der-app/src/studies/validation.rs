@@ -169,7 +169,7 @@ pub fn write_validation(
         text.push('\n');
     }
     if let Some(data) = &opts.data {
-        let rt = remainder_test_design(data, &paper_dr(opts.dd_scale))?;
+        let rt = remainder_test_design(data, paper_dr(opts.dd_scale))?;
         remainder_section(w, &rt, opts.dd_scale);
         if opts.summary {
             text.push_str(&rt.describe());
