@@ -11,14 +11,15 @@
 #   dd1, dd2    DD = diag(dd1, dd2), the bound of D (case study: I, so DR = E DD = [I; 0];
 #               `der design` binds a DD derived from the priors and the data)
 # Units: those of the data; DR is expressed in the units of X1 (A/s, rad/s).
-dim n = 3
+dim n                 # 3 states (i_od, i_oq, delta), or 5 with the integrals z of the
+                      # current errors (`der design --integral`): the augmentation is data
 dim m = 2
 dim q = 2
 dim T
 data X1 : n x T
 data X0 : n x T
 data U0 : m x T
-data E : n x q = [1 0; 0 1; 0 0]
+data E : n x q = [eye(q); zeros(n - q, q)]   # n = 3: [1 0; 0 1; 0 0]
 param omega = 0.001
 param dr = 1          # DR = dr * E * DD, DD = diag(dd1, dd2)
 param dd1 = 1

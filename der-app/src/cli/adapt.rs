@@ -8,8 +8,10 @@ pub struct AdaptArgs {
     /// Output directory (report.md, figures).
     #[arg(long, value_name = "DIR")]
     pub out: std::path::PathBuf,
-    /// Grid change at t_c: lg-x<FACTOR> (grid inductance times FACTOR) or
-    /// vg-sag[:PU]; repeatable [default: lg-x2 and the harder lg-x4].
+    /// Grid change at t_c: lg-x<FACTOR> (grid inductance times FACTOR),
+    /// vg-sag[:PU] (default 0.85 pu), r-x<FACTOR> (resistance drift, r-x1.5
+    /// is +50 %) or fg-step:<HZ> (grid frequency step); repeatable
+    /// [default: lg-x2, lg-x4, vg-sag, r-x1.5, fg-step:0.5].
     #[arg(long = "change", value_name = "CHANGE", value_parser = parse_change)]
     pub changes: Vec<GridChange>,
     /// Time of the change t_c (s).

@@ -38,6 +38,11 @@ pub struct DesignArgs {
     /// Gain limit ||K|| <= KMAX (with --decay; in the design's units).
     #[arg(long, value_name = "KMAX", requires = "decay")]
     pub kmax: Option<f64>,
+    /// Integral action: design [K K_i] on the state augmented with the
+    /// integrals z of the current errors (u = ue + K x~ + K_i z), so the
+    /// currents have no steady-state error when the plant changes.
+    #[arg(long)]
+    pub integral: bool,
     /// Omega = omega I in (20).
     #[arg(long, default_value_t = 1e-3)]
     pub omega: f64,
@@ -86,6 +91,7 @@ impl DesignArgs {
             omega: self.omega,
             dr: self.dr.unwrap_or(1.0),
             dd: None,
+            integral: self.integral,
             per_unit: self.per_unit.then(|| Bases::for_plant(plant)),
         })
     }

@@ -9,6 +9,7 @@
 //! All of them implement [`crate::sim::Controller`], so `sim::simulate` runs
 //! them on either plant.
 
+pub mod integral;
 pub mod pq;
 pub mod vector;
 

@@ -20,6 +20,7 @@
 //! to SI: K_SI = D_u K_pu D_x^-1.
 
 pub mod certify;
+pub mod integral;
 pub mod prior_bound;
 pub mod remainder;
 
@@ -115,6 +116,9 @@ pub struct DesignOptions {
     /// units of X1); `None` keeps the spec's DD = I. A bound derived from the
     /// priors ([`crate::design::prior_bound`]) is passed here with dr = 1.
     pub dd: Option<[f64; 2]>,
+    /// Integral action: design [K K_i] on the state augmented with the
+    /// integrals of the current errors ([`integral`]).
+    pub integral: bool,
 }
 
 impl Default for DesignOptions {
@@ -125,6 +129,7 @@ impl Default for DesignOptions {
             dr: 1.0,
             per_unit: None,
             dd: None,
+            integral: false,
         }
     }
 }
@@ -178,6 +183,9 @@ pub struct DesignOutcome {
     pub check_failures: Vec<String>,
     /// K in SI units (rows: v_s, omega_s; columns: i_od, i_oq, delta), when solved.
     pub k: Option<Gain>,
+    /// K_i in SI (rows: v_s, omega_s; columns: the integrals of the i_od,
+    /// i_oq errors), for an integral design: u = ue + K x~ + K_i z.
+    pub k_i: Option<integral::IntegralGain>,
     /// The lambda multiplier and lambda_min(P), when solved.
     pub lambda: Option<f64>,
     pub p_min_eigenvalue: Option<f64>,
@@ -186,6 +194,10 @@ pub struct DesignOutcome {
     /// eig(A + B K) for the analytic A, B (known in simulation; nominal
     /// parameters for user data), as (re, im).
     pub closed_loop_eigenvalues: Option<[(f64, f64); 3]>,
+    /// eig(A_a + B_a [K K_i]) of the augmented analytic linearisation, for
+    /// an integral design (then `closed_loop_eigenvalues` is None).
+    #[serde(serialize_with = "integral::serialize_eigenvalues")]
+    pub augmented_eigenvalues: Option<Vec<faer::c64>>,
     /// The units of the design ("SI" or "per unit").
     pub units: String,
     /// The data reductions lmi-dsl applied (`Y : T rows -> Z_Y : r rows`);
@@ -197,6 +209,9 @@ pub struct DesignOutcome {
 impl DesignOutcome {
     /// Whether A + B K is Hurwitz for the analytic A, B.
     pub fn model_stable(&self) -> Option<bool> {
+        if let Some(ev) = &self.augmented_eigenvalues {
+            return Some(ev.iter().all(|e| e.re < 0.0));
+        }
         self.closed_loop_eigenvalues
             .map(|e| e.iter().all(|(re, _)| *re < 0.0))
     }
@@ -299,9 +314,16 @@ pub fn design(data: &DesignData, options: &DesignOptions) -> Result<DesignOutcom
         params.insert("dr".into(), options.dr);
     }
     let program = Program::from_text(&name, &text, SolveOptions::default().eps)?;
+    let (x1m, x0m) = (to_mat(&data.x1, &sx), to_mat(&data.x0, &sx));
+    let (x1m, x0m) = if options.integral {
+        integral::augment(&x1m, &x0m)
+    } else {
+        (x1m, x0m)
+    };
+    let n_design = x0m.nrows();
     let bound = BTreeMap::from([
-        ("X1".to_string(), to_mat(&data.x1, &sx)),
-        ("X0".to_string(), to_mat(&data.x0, &sx)),
+        ("X1".to_string(), x1m),
+        ("X0".to_string(), x0m),
         ("U0".to_string(), to_mat(&data.u0, &su)),
     ]);
     // DD in the design's units (E picks the current rows 1 and 2 of X1).
@@ -317,8 +339,18 @@ pub fn design(data: &DesignData, options: &DesignOptions) -> Result<DesignOutcom
         None if solved.status().has_solution() => Some("the spec has no `output K`".to_string()),
         _ => None,
     };
-    let k_design = k_output.and_then(|r| r.ok());
-    let k = k_design.map(|kd| {
+    let k_error = k_error.or_else(|| match &k_output {
+        Some(Ok(kd)) if (kd.nrows(), kd.ncols()) != (2, n_design) => Some(format!(
+            "output K is {} x {}, expected 2 x {n_design}",
+            kd.nrows(),
+            kd.ncols()
+        )),
+        _ => None,
+    });
+    let k_design = k_output
+        .and_then(|r| r.ok())
+        .filter(|kd| (kd.nrows(), kd.ncols()) == (2, n_design));
+    let k = k_design.as_ref().map(|kd| {
         let mut k = [[0.0; 3]; 2];
         for (i, row) in k.iter_mut().enumerate() {
             for (j, v) in row.iter_mut().enumerate() {
@@ -326,6 +358,16 @@ pub fn design(data: &DesignData, options: &DesignOptions) -> Result<DesignOutcom
             }
         }
         k
+    });
+    // z is in the units of the currents times seconds.
+    let k_i = k_design.as_ref().filter(|_| options.integral).map(|kd| {
+        let mut ki = [[0.0; integral::INTEGRALS]; 2];
+        for (i, row) in ki.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = su[i] * kd[(i, integral::PLAIN + j)] / sx[j];
+            }
+        }
+        ki
     });
     let lambda = solved.variable("lambda").map(|l| l[(0, 0)]);
     let p_min_eigenvalue = solved
@@ -348,11 +390,15 @@ pub fn design(data: &DesignData, options: &DesignOptions) -> Result<DesignOutcom
     // lambda_max(R R') of the true remainder (the model's A, B), in the same units
     let r_si = true_remainder(&data.x1, &data.x0, &data.u0, &data.a, &data.b);
     remainder.set_true_remainder(&scaled(&r_si, &sx), &dr)?;
-    let closed_loop_eigenvalues = k.map(|k| {
-        let a: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| data.a.get(i, j)));
-        let b: [[f64; 2]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| data.b.get(i, j)));
-        closed_loop_eigenvalues(&a, &b, &k)
-    });
+    let a: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| data.a.get(i, j)));
+    let b: [[f64; 2]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| data.b.get(i, j)));
+    let closed_loop_eigenvalues = k
+        .filter(|_| !options.integral)
+        .map(|k| closed_loop_eigenvalues(&a, &b, &k));
+    let augmented_eigenvalues = match (k, k_i) {
+        (Some(k), Some(ki)) => integral::closed_loop_eigenvalues(&a, &b, &k, &ki),
+        _ => None,
+    };
     // A solution without a usable K (e.g. P too ill-conditioned to invert)
     // certifies nothing about a controller.
     let lmi_certified = solved.certified() && k.is_some();
@@ -367,10 +413,12 @@ pub fn design(data: &DesignData, options: &DesignOptions) -> Result<DesignOutcom
         not_falsified: lmi_certified && remainder.verdict == Verdict::Consistent,
         check_failures,
         k,
+        k_i,
         lambda,
         p_min_eigenvalue,
         remainder,
         closed_loop_eigenvalues,
+        augmented_eigenvalues,
         units: if options.per_unit.is_some() {
             "per unit".into()
         } else {
@@ -390,9 +438,12 @@ pub fn design(data: &DesignData, options: &DesignOptions) -> Result<DesignOutcom
 
 /// The JSON of `der design --json`.
 pub fn to_json(o: &DesignOutcome, data: &DesignData) -> serde_json::Value {
-    let eig = o
-        .closed_loop_eigenvalues
-        .map(|e| e.iter().map(|(re, im)| vec![*re, *im]).collect::<Vec<_>>());
+    let eig = match &o.augmented_eigenvalues {
+        Some(ev) => Some(ev.iter().map(|e| vec![e.re, e.im]).collect::<Vec<_>>()),
+        None => o
+            .closed_loop_eigenvalues
+            .map(|e| e.iter().map(|(re, im)| vec![*re, *im]).collect::<Vec<_>>()),
+    };
     // A number when some s DR is not falsified, else null and why.
     let (scaling, scaling_reason) = match o.remainder.smallest_scaling {
         Scaling::Finite { s } => (Some(s), None),
@@ -412,6 +463,7 @@ pub fn to_json(o: &DesignOutcome, data: &DesignData) -> serde_json::Value {
         "lmi_verified": o.lmi_verified,
         "verify_note": o.verify_note,
         "K": o.k.map(|k| k.iter().map(|r| r.to_vec()).collect::<Vec<_>>()),
+        "K_i": o.k_i.map(|k| k.iter().map(|r| r.to_vec()).collect::<Vec<_>>()),
         "xe": data.equilibrium.xe,
         "ue": data.equilibrium.ue,
         "units": o.units,

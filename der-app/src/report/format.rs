@@ -12,6 +12,18 @@ pub fn gain(k: &Gain) -> String {
     format!("[{}, {}]", row(&k[0]), row(&k[1]))
 }
 
+/// K_i as `[[k11, k12], [k21, k22]]` (SI; rows v_s, omega_s; columns the
+/// integrals of the i_od, i_oq errors), 7 significant digits.
+pub fn integral_gain(k: &crate::design::integral::IntegralGain) -> String {
+    let row = |r: &[f64; 2]| format!("[{:.6e}, {:.6e}]", r[0], r[1]);
+    format!("[{}, {}]", row(&k[0]), row(&k[1]))
+}
+
+/// Complex eigenvalues (faer's), as [`eigenvalues`] prints them.
+pub fn complex_eigenvalues(ev: &[faer::c64]) -> String {
+    eigenvalues(&ev.iter().map(|e| (e.re, e.im)).collect::<Vec<_>>())
+}
+
 /// One eigenvalue: `-17.485` or `-1554.679 - 400.780i`.
 pub fn eigenvalue(re: f64, im: f64) -> String {
     if im == 0.0 {
@@ -65,6 +77,12 @@ pub fn design(o: &DesignOutcome) -> String {
     if let Some(k) = o.k {
         s.push_str(&format!("K = {}\n", gain(&k)));
     }
+    if let Some(ki) = o.k_i {
+        s.push_str(&format!(
+            "K_i = {} (integral action: u = ue + K x~ + K_i z, z' = i_ref - i)\n",
+            integral_gain(&ki)
+        ));
+    }
     if let (Some(l), Some(p)) = (o.lambda, o.p_min_eigenvalue) {
         s.push_str(&format!("lambda = {l:.6e}, lambda_min(P) = {p:.6e}\n"));
     }
@@ -73,6 +91,13 @@ pub fn design(o: &DesignOutcome) -> String {
         s.push_str(&format!(
             "eig(A + B K), analytic A, B of eq. (13) at the set-point (validation only): {}\n",
             eigenvalues(&e)
+        ));
+    }
+    if let Some(e) = &o.augmented_eigenvalues {
+        s.push_str(&format!(
+            "eig(A_a + B_a [K K_i]), analytic A, B of eq. (13) with the integrators (validation \
+             only): {}\n",
+            complex_eigenvalues(e)
         ));
     }
     for r in &o.reductions {

@@ -180,6 +180,10 @@ pub trait Controller {
 /// A gain matrix K (m x n, row-major): u = ue + K (x - xe).
 pub type Gain = [[f64; N_STATES]; N_INPUTS];
 
+/// An integral gain K_i (rows v_s, omega_s; columns the integrals of the
+/// i_od, i_oq errors, A s): u = ue + K x~ + K_i z.
+pub type IntegralGain = [[f64; 2]; N_INPUTS];
+
 /// u = ue + K (y - xe), or u = ue (open loop) without K. Set-point events move
 /// (xe, ue) to the equilibrium of the new references for the nominal model.
 #[derive(Debug, Clone, PartialEq)]

@@ -33,6 +33,8 @@
 //! told, e.g. by the operator). Analytic A, B of the changed plant are used
 //! only to report eig(A + B K) (validation), never by the controller.
 
+use crate::control::integral::IntegralFeedback;
+use crate::control::{VectorControl, VectorSettings};
 use crate::data::derivative::{central, SavitzkyGolay};
 use crate::data::experiment::{excitation, DesignData};
 use crate::data::{DataSet, Matrix, Sample};
@@ -78,15 +80,43 @@ pub enum GridChange {
         /// vg' / vg.
         pu: f64,
     },
+    /// The resistance r drifts (e.g. heating): r' = factor r.
+    Resistance {
+        /// r' / r.
+        factor: f64,
+    },
+    /// The grid frequency steps by `hz`: omega_g' = omega_g + 2 pi hz.
+    Frequency {
+        /// The step (Hz).
+        hz: f64,
+    },
 }
 
 impl std::str::FromStr for GridChange {
     type Err = String;
-    /// `lg-x<F>` (e.g. lg-x2, lg-x4) or `vg-sag` (0.85 pu) / `vg-sag:<PU>`.
+    /// `lg-x<F>` (e.g. lg-x2, lg-x4), `vg-sag` (0.85 pu) / `vg-sag:<PU>`,
+    /// `r-x<F>` (e.g. r-x1.5: r + 50 %) or `fg-step:<HZ>` (e.g. fg-step:0.5).
     fn from_str(s: &str) -> Result<Self, String> {
         let bad = || {
-            format!("unknown grid change `{s}` (expected lg-x<FACTOR>, e.g. lg-x2, or vg-sag[:PU])")
+            format!(
+                "unknown grid change `{s}` (expected lg-x<FACTOR>, e.g. lg-x2, vg-sag[:PU], \
+                 r-x<FACTOR>, e.g. r-x1.5, or fg-step:<HZ>, e.g. fg-step:0.5)"
+            )
         };
+        if let Some(f) = s.strip_prefix("r-x") {
+            let factor: f64 = f.parse().map_err(|_| bad())?;
+            if !(factor.is_finite() && factor > 0.0) {
+                return Err(format!("`{s}`: the factor must be a positive number"));
+            }
+            return Ok(GridChange::Resistance { factor });
+        }
+        if let Some(f) = s.strip_prefix("fg-step:") {
+            let hz: f64 = f.parse().map_err(|_| bad())?;
+            if !(hz.is_finite() && hz.abs() <= 5.0) {
+                return Err(format!("`{s}`: the step must be within +-5 Hz"));
+            }
+            return Ok(GridChange::Frequency { hz });
+        }
         if let Some(f) = s.strip_prefix("lg-x") {
             let factor: f64 = f.parse().map_err(|_| bad())?;
             if !(factor.is_finite() && factor > 0.0) {
@@ -114,6 +144,8 @@ impl GridChange {
         match self {
             GridChange::Inductance { factor } => format!("L_g x {factor}"),
             GridChange::VoltageSag { pu } => format!("v_g sag to {pu} pu"),
+            GridChange::Resistance { factor } => format!("r x {factor}"),
+            GridChange::Frequency { hz } => format!("f_g step {hz:+} Hz"),
         }
     }
 
@@ -122,22 +154,28 @@ impl GridChange {
         match self {
             GridChange::Inductance { factor } => format!("lg_x{factor}"),
             GridChange::VoltageSag { pu } => format!("vg_sag_{pu}"),
+            GridChange::Resistance { factor } => format!("r_x{factor}"),
+            GridChange::Frequency { hz } => format!("fg_step_{hz}"),
         }
         .replace('.', "p")
+        .replace('-', "m")
     }
 
-    /// The lumped parameters after the change (L' = L + (F - 1) L_g, vg' = pu vg).
+    /// The lumped parameters after the change (L' = L + (F - 1) L_g, vg' = pu vg,
+    /// r' = F r, omega_g' = omega_g + 2 pi hz).
     pub fn changed(&self, cfg: &Config) -> PlantParams {
         let mut p = cfg.plant;
         match *self {
             GridChange::Inductance { factor } => p.l += (factor - 1.0) * cfg.filter.l_g,
             GridChange::VoltageSag { pu } => p.vg *= pu,
+            GridChange::Resistance { factor } => p.r *= factor,
+            GridChange::Frequency { hz } => p.omega_g += 2.0 * std::f64::consts::PI * hz,
         }
         p
     }
 
     /// The simulation event at time t.
-    fn event(&self, t: f64, cfg: &Config) -> EventSpec {
+    pub fn event(&self, t: f64, cfg: &Config) -> EventSpec {
         let p = self.changed(cfg);
         match self {
             GridChange::Inductance { .. } => EventSpec::Parameter {
@@ -149,6 +187,16 @@ impl GridChange {
                 t,
                 name: PlantParam::Vg,
                 value: p.vg,
+            },
+            GridChange::Resistance { .. } => EventSpec::Parameter {
+                t,
+                name: PlantParam::R,
+                value: p.r,
+            },
+            GridChange::Frequency { .. } => EventSpec::Parameter {
+                t,
+                name: PlantParam::OmegaG,
+                value: p.omega_g,
             },
         }
     }
@@ -596,8 +644,9 @@ pub struct RunFigures {
     /// Status.
     pub status: SimStatus,
     /// eig(A' + B' K) of the changed plant at the set-point's equilibrium for
-    /// the K in force after the switch (or K0).
-    pub eigenvalues: [(f64, f64); 3],
+    /// the K in force after the switch (or K0); with integral action the
+    /// augmented eig(A_a' + B_a' [K K_i]); None for vector control.
+    pub eigenvalues: Option<Vec<faer::c64>>,
     /// Time from the change until the currents stay within 2 % of max |xe|
     /// of the value they reach before the window (s).
     pub settling_after_change: Option<f64>,
@@ -613,7 +662,35 @@ pub struct RunFigures {
     pub step_overshoot: Option<f64>,
 }
 
-/// Fixed K0 against the re-designed K across one change.
+/// The controllers of the comparison, in table order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Contender {
+    /// u = ue + K0 (x - xe), K0 from the nominal data.
+    Fixed,
+    /// u = ue + K x~ + K_i z, from the nominal data, augmented design.
+    Integral,
+    /// K0, then K re-designed from a data window after the change.
+    Redesign,
+    /// dq vector control at the standard tuning ([`STANDARD_BANDWIDTH`]).
+    Vector,
+}
+
+/// The current-loop bandwidth of the vector-control baseline (rad/s):
+/// 2 pi x 100 Hz, Kp = L wc, Ki = r wc (about 6 ms settling), a usual
+/// tuning for a 10 kHz current controller.
+pub const STANDARD_BANDWIDTH: f64 = 2.0 * std::f64::consts::PI * 100.0;
+
+/// The integral-action design of the study: certified with the bound
+/// derived from the priors (the certificate levels of `der design`).
+#[derive(Debug, Clone)]
+pub struct IntegralDesign {
+    /// The certificate (level, bound, outcome with K and K_i).
+    pub certificate: crate::design::certify::Certificate,
+    /// Wall time of the design (s).
+    pub design_time: f64,
+}
+
+/// The four controllers across one change.
 #[derive(Debug, Clone)]
 pub struct AdaptRun {
     /// The change.
@@ -622,10 +699,14 @@ pub struct AdaptRun {
     pub nominal: DesignOutcome,
     /// Wall time of the nominal design (s).
     pub nominal_design_time: f64,
-    /// The runs: fixed K0, then with the re-design.
-    pub reports: [ValidationReport; 2],
+    /// The integral-action design (nominal data).
+    pub integral: IntegralDesign,
+    /// Which controller each run is.
+    pub contenders: Vec<Contender>,
+    /// The runs, in [`Contender`] order.
+    pub reports: Vec<ValidationReport>,
     /// Their figures.
-    pub figures: [RunFigures; 2],
+    pub figures: Vec<RunFigures>,
     /// The re-design (None: the design call failed, see `error`).
     pub redesign: Option<Redesign>,
     /// A design failure.
@@ -648,7 +729,7 @@ fn rms_window(traj: &Trajectory, t0: f64, t1: f64, target: &[f64; 2]) -> f64 {
 fn run_figures(
     r: &ValidationReport,
     changed: &PlantParams,
-    k: &Gain,
+    gains: Option<(&Gain, Option<&crate::design::integral::IntegralGain>)>,
     cfg: &Config,
     s: &AdaptSettings,
     t_switch: f64,
@@ -701,7 +782,16 @@ fn run_figures(
     let last = r.segments.last();
     Ok(RunFigures {
         status: r.status.clone(),
-        eigenvalues: closed_loop_eigenvalues(&a, &b, k),
+        eigenvalues: match gains {
+            Some((k, Some(ki))) => crate::design::integral::closed_loop_eigenvalues(&a, &b, k, ki),
+            Some((k, None)) => Some(
+                closed_loop_eigenvalues(&a, &b, k)
+                    .iter()
+                    .map(|&(re, im)| faer::c64::new(re, im))
+                    .collect(),
+            ),
+            None => None,
+        },
         settling_after_change,
         rms_before: rms_window(traj, s.t_change - 0.1, s.t_change, &target),
         rms_after: rms_window(traj, t_switch, t_step, &target),
@@ -806,21 +896,106 @@ pub fn run_adapt(
         .redesign
         .as_ref()
         .map_or(t_switch, |r| r.switched_at);
-    let f_fixed = run_figures(&r_fixed, &changed, &k0, cfg, s, switched).map_err(|e| err(&e))?;
-    let f_adapt = run_figures(&r_adapt, &changed, &k1, cfg, s, switched).map_err(|e| err(&e))?;
+    let integral = integral_design(cfg, &data, &s.options).map_err(|e| err(&e))?;
+    let (ki_k, ki) = integral_gains(&integral)?;
+    let mut with_integral = IntegralFeedback::new(
+        cfg.plant,
+        eq,
+        ki_k,
+        ki,
+        cfg.simulation.controller_period,
+        cfg.limits,
+    );
+    let r_int = validate_controller(cfg, "K + integral action", &mut with_integral, &scenario)
+        .map_err(|e| err(&e))?;
+    let mut vector = VectorControl::new(
+        cfg.plant,
+        VectorSettings::with_bandwidth(STANDARD_BANDWIDTH),
+        cfg.simulation.controller_period,
+        eq,
+    )
+    .map_err(|e| err(&e))?;
+    let r_vec = validate_controller(
+        cfg,
+        &format!("vector control (wc = {STANDARD_BANDWIDTH:.0} rad/s)"),
+        &mut vector,
+        &scenario,
+    )
+    .map_err(|e| err(&e))?;
+    let fig = |r: &ValidationReport, g| run_figures(r, &changed, g, cfg, s, switched);
+    let figures = vec![
+        fig(&r_fixed, Some((&k0, None))).map_err(|e| err(&e))?,
+        fig(&r_int, Some((&ki_k, Some(&ki)))).map_err(|e| err(&e))?,
+        fig(&r_adapt, Some((&k1, None))).map_err(|e| err(&e))?,
+        fig(&r_vec, None).map_err(|e| err(&e))?,
+    ];
     Ok(AdaptRun {
         change,
         nominal,
         nominal_design_time,
-        reports: [r_fixed, r_adapt],
-        figures: [f_fixed, f_adapt],
+        integral,
+        contenders: vec![
+            Contender::Fixed,
+            Contender::Integral,
+            Contender::Redesign,
+            Contender::Vector,
+        ],
+        reports: vec![r_fixed, r_int, r_adapt, r_vec],
+        figures,
         redesign: adaptive.redesign,
         error: adaptive.error,
     })
 }
 
-fn eig_text(ev: &[(f64, f64); 3]) -> String {
-    format::eigenvalues(ev)
+/// The integral-action design from the nominal data with the study's program
+/// (decay + gain limit), certified with the bound derived from the priors.
+pub fn integral_design(
+    cfg: &Config,
+    data: &DesignData,
+    program: &DesignOptions,
+) -> Result<IntegralDesign, crate::design::DesignError> {
+    use crate::design::certify::{certify, data_form, BoundRequest, CertifyOptions};
+    let start = Instant::now();
+    let x = &cfg.experiment;
+    let certificate = certify(
+        data,
+        &CertifyOptions {
+            design: DesignOptions {
+                integral: true,
+                dr: 1.0,
+                dd: None,
+                ..program.clone()
+            },
+            bound: BoundRequest::Derive,
+            form: data_form(x.derivative, x.h, x.stride),
+            prior: cfg.prior.clone(),
+            truth_known: true,
+            margin: false,
+        },
+    )?;
+    Ok(IntegralDesign {
+        certificate,
+        design_time: start.elapsed().as_secs_f64(),
+    })
+}
+
+/// K and K_i of an integral design, or why there are none.
+pub fn integral_gains(
+    d: &IntegralDesign,
+) -> Result<(Gain, crate::design::integral::IntegralGain), AdaptError> {
+    let o = &d.certificate.outcome;
+    match (o.k, o.k_i) {
+        (Some(k), Some(ki)) => Ok((k, ki)),
+        _ => Err(AdaptError::Study(format!(
+            "the integral-action design gave no gain: {}",
+            d.certificate.level
+        ))),
+    }
+}
+
+fn eig_text(ev: &Option<Vec<faer::c64>>) -> String {
+    ev.as_ref()
+        .map_or_else(|| "-".to_string(), |e| format::complex_eigenvalues(e))
 }
 
 fn gain_or_none(k: &Option<Gain>) -> String {
@@ -838,7 +1013,7 @@ pub fn comparison_table(runs: &[AdaptRun]) -> Table {
         "change",
         "controller",
         "status",
-        "eig(A'+B'K), changed plant",
+        "eig(A'+B'K), changed plant (augmented with K_i)",
         "settling after change [s]",
         "RMS error before [A]",
         "RMS error after switch [A]",
@@ -850,13 +1025,20 @@ pub fn comparison_table(runs: &[AdaptRun]) -> Table {
     ]);
     for a in runs {
         for (i, f) in a.figures.iter().enumerate() {
-            let (time, verdict) = if i == 0 {
-                (
+            let (time, verdict) = match a.contenders[i] {
+                Contender::Fixed => (
                     format!("{:.1} (nominal data)", 1e3 * a.nominal_design_time),
                     a.nominal.verdict(),
-                )
-            } else {
-                match (&a.redesign, &a.error) {
+                ),
+                Contender::Integral => (
+                    format!("{:.1} (nominal data)", 1e3 * a.integral.design_time),
+                    format!(
+                        "certificate: {} (bound derived from the priors)",
+                        a.integral.certificate.level
+                    ),
+                ),
+                Contender::Vector => ("-".into(), "model-based PI tuning (no certificate)".into()),
+                Contender::Redesign => match (&a.redesign, &a.error) {
                     (Some(r), _) => (
                         format!("{:.1}", 1e3 * r.design_time),
                         format!(
@@ -867,7 +1049,7 @@ pub fn comparison_table(runs: &[AdaptRun]) -> Table {
                     ),
                     (None, Some(e)) => ("-".into(), format!("design failed: {e} -> K0 kept")),
                     (None, None) => ("-".into(), "no re-design".into()),
-                }
+                },
             };
             t.row(vec![
                 a.change.label(),
@@ -914,7 +1096,19 @@ pub fn write_section(
          the dynamics. DR = {} E (A/s): with dr = 1 the data falsify the bound and nothing \
          would be certified. The re-design trigger is scheduled (no change \
          detector). eig(A' + B' K): the changed plant's analytic linearisation at the set-point \
-         (validation only).",
+         (validation only).\n\n\
+         Four controllers face each change: the fixed K0; K with integral action (u = ue + K x~ + \
+         K_i z, z' = i_ref - i, designed once from the nominal data on the augmented state with \
+         the same program, certified with the bound derived from the priors, conditional \
+         integration against windup); the re-design above; and dq vector control at a standard \
+         tuning (PI with decoupling, wc = {:.0} rad/s, Kp = L wc, Ki = r wc, nominal model). \
+         Figures per controller: settling after the change (2 % of max |i*| around the value \
+         reached before the window), RMS current error from the switch time to the set-point \
+         step, mean |i - i*| over the 20 ms before the step (the steady error), and the step's \
+         2 % settling and overshoot. Vector control regulates the grid-frame current; its steady \
+         error in the table is in the converter frame of the set-point (i_od, i_oq) and comes \
+         from the changed angle delta after the change, which its references (rotated by the \
+         nominal xe3) do not follow.",
         cfg.simulation.controller_period,
         s.t_change,
         s.delay,
@@ -930,6 +1124,7 @@ pub fn write_section(
         s.step.1.i_d,
         s.step.1.i_q,
         s.options.dr,
+        STANDARD_BANDWIDTH,
     ));
     let table = comparison_table(runs);
     w.table(&table);
@@ -937,6 +1132,15 @@ pub fn write_section(
     for a in runs {
         w.heading(&format!("Change: {}", a.change.label()));
         let mut lines = format!("K0 = {}\n", gain_or_none(&a.nominal.k));
+        let io = &a.integral.certificate.outcome;
+        lines.push_str(&format!(
+            "integral action: K = {}, K_i = {} (certificate: {})\n",
+            gain_or_none(&io.k),
+            io.k_i
+                .as_ref()
+                .map_or_else(|| "none".to_string(), format::integral_gain),
+            a.integral.certificate.level
+        ));
         if let Some(r) = &a.redesign {
             lines.push_str(&format!(
                 "window [{:.3}, {:.3}] s around x_bar = [{:.3}, {:.3}, {:.4}], u_bar = [{:.2}, {:.2}]\n\
@@ -979,7 +1183,7 @@ pub fn write_section(
         let fig = comparison_figure(
             &cmp,
             &format!(
-                "Currents across {}: fixed K0 vs re-designed K",
+                "Currents across {}: fixed K0, K + integral action, re-designed K, vector control",
                 a.change.label()
             ),
         );
@@ -1004,6 +1208,9 @@ pub fn default_changes() -> Vec<GridChange> {
     vec![
         GridChange::Inductance { factor: 2.0 },
         GridChange::Inductance { factor: 4.0 },
+        GridChange::VoltageSag { pu: 0.85 },
+        GridChange::Resistance { factor: 1.5 },
+        GridChange::Frequency { hz: 0.5 },
     ]
 }
 

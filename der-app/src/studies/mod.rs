@@ -627,9 +627,14 @@ fn adapt_section(w: &mut ReportWriter, cfg: &Config, out: &Path) -> Result<Strin
     let (text, runs) = run_and_write(cfg, &default_changes(), &settings, &mut sub)?;
     sub.finish()?;
     w.paragraph(
-        "Fixed K0 (designed from the nominal data) against K re-designed from a 0.1 s data \
-         window taken after the grid inductance L_g changes (lumped plant; details, the \
-         bumpless switch and the figures: [adapt/report.md](adapt/report.md)).",
+        "Five changes (L_g x 2, L_g x 4, a v_g sag to 0.85 pu, r + 50 %, an f_g step of \
+         +0.5 Hz), four controllers: the fixed K0 (designed from the nominal data), K with \
+         integral action (the augmented design from the same data, certified), K re-designed \
+         from a 0.1 s data window taken after the change, and dq vector control at a standard \
+         tuning (lumped plant; details, the bumpless switch and the figures: \
+         [adapt/report.md](adapt/report.md)). Integral action removes the steady error the \
+         fixed K0 leaves; vector control settles faster after the change (its bandwidth is \
+         higher than the certified design's slowest pole), see the settling columns.",
     );
     w.table(&comparison_table(&runs));
     Ok(format!("== adapt\n{text}"))
