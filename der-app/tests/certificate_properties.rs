@@ -9,7 +9,9 @@
 //! its own simulation-only safety net cannot hide a wrong derivation. The
 //! branch counts are printed (`cargo test -- --nocapture`) and a minimum of
 //! certified cases is asserted, so the property is exercised where it
-//! matters. `PROPTEST_CASES` sets the number of cases (default 48).
+//! matters. About a third of the cases design with integral action (the
+//! augmented state), whose A_a + B_a [K K_i] must be Hurwitz when certified.
+//! `PROPTEST_CASES` sets the number of cases (default 48).
 
 use der_app::design::certify::{
     certify, data_form, BoundRequest, BoundUsed, CertifyOptions, Level,
@@ -43,6 +45,9 @@ struct Case {
     limited: bool,
     /// omega_s not excited: rank [X0; U0] < n + m.
     omega_off: bool,
+    /// Integral action: the design on the state augmented with the
+    /// integrals of the current errors (its A_a + B_a [K K_i] is checked).
+    integral: bool,
 }
 
 fn case() -> impl Strategy<Value = Case> {
@@ -75,7 +80,12 @@ fn case() -> impl Strategy<Value = Case> {
             1 => Just(DerivativeMethod::Central),
             1 => Just(DerivativeMethod::SavitzkyGolay),
         ],
-        (any::<bool>(), any::<bool>(), prop::bool::weighted(0.1)),
+        (
+            any::<bool>(),
+            any::<bool>(),
+            prop::bool::weighted(0.1),
+            prop::bool::weighted(0.35),
+        ),
     )
         .prop_map(
             |(
@@ -86,7 +96,7 @@ fn case() -> impl Strategy<Value = Case> {
                 samples,
                 amplitude,
                 estimator,
-                (per_unit, limited, omega_off),
+                (per_unit, limited, omega_off, integral),
             )| {
                 Case {
                     l,
@@ -103,6 +113,7 @@ fn case() -> impl Strategy<Value = Case> {
                     per_unit,
                     limited,
                     omega_off,
+                    integral,
                 }
             },
         )
@@ -180,6 +191,7 @@ fn every_certified_design_carries_its_guarantee() {
             design: DesignOptions {
                 program,
                 per_unit: c.per_unit.then(|| Bases::for_plant(&cfg.plant)),
+                integral: c.integral,
                 ..DesignOptions::default()
             },
             bound: BoundRequest::Derive,
@@ -234,10 +246,23 @@ fn every_certified_design_carries_its_guarantee() {
             prop_assert_eq!(
                 cert.outcome.model_stable(),
                 Some(true),
-                "certified, but A + B K is not Hurwitz: {:?} ({:?})",
+                "certified, but A + B K is not Hurwitz: {:?} {:?} ({:?})",
                 cert.outcome.closed_loop_eigenvalues,
+                cert.outcome.augmented_eigenvalues,
                 c
             );
+            if c.integral {
+                bump("integral action certified");
+                // The augmented true linearisation, not only A + B K.
+                prop_assert!(cert.outcome.k_i.is_some());
+                let ev = cert
+                    .outcome
+                    .augmented_eigenvalues
+                    .as_ref()
+                    .expect("augmented eigenvalues for an integral design");
+                prop_assert_eq!(ev.len(), 5);
+                prop_assert!(ev.iter().all(|e| e.re < 0.0), "{:?} ({:?})", ev, c);
+            }
             prop_assert_eq!(cert.level.exit_code(), 0);
         } else {
             prop_assert_ne!(cert.level.exit_code(), 0);
@@ -256,6 +281,14 @@ fn every_certified_design_carries_its_guarantee() {
         "the certified branch ran {certified} times in {cases} cases: {counts:?}"
     );
     assert!(derived * 3 >= cases as usize, "{counts:?}");
+    let integral = counts
+        .get("integral action certified")
+        .copied()
+        .unwrap_or(0);
+    assert!(
+        integral * 20 >= cases as usize,
+        "the certified integral-action branch ran {integral} times in {cases} cases: {counts:?}"
+    );
 }
 
 /// The five-sample regression: `der collect --samples 5` on the defaults gave
