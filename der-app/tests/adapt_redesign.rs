@@ -53,10 +53,42 @@ fn redesign_after_the_inductance_doubles_is_certified_stable_and_bumpless() {
     assert!(ev.iter().all(|e| e.0 < -10.0), "{ev:?}");
 
     // Both runs complete; the re-designed loop settles on the set-point.
-    let [fixed, adapted] = &run.reports;
-    assert_eq!(fixed.status, SimStatus::Completed);
-    assert_eq!(adapted.status, SimStatus::Completed);
-    let [f_fixed, f_adapt] = &run.figures;
+    use der_app::adapt::Contender;
+    assert_eq!(
+        run.contenders,
+        [
+            Contender::Fixed,
+            Contender::Integral,
+            Contender::Redesign,
+            Contender::Vector
+        ]
+    );
+    let [fixed, integral, adapted, vector] = &run.reports[..] else {
+        panic!("four runs expected, got {}", run.reports.len());
+    };
+    for r in [fixed, integral, adapted, vector] {
+        assert_eq!(r.status, SimStatus::Completed, "{}", r.controller);
+    }
+    let [f_fixed, f_integral, f_adapt, f_vector] = &run.figures[..] else {
+        panic!("four figure rows expected");
+    };
+    // Integral action: no steady error (1 % of the set-point), and its
+    // design is certified with the derived bound.
+    assert!(
+        f_integral.steady_after < 0.01 * 15f64.hypot(10.0),
+        "{}",
+        f_integral.steady_after
+    );
+    assert_eq!(
+        run.integral.certificate.level,
+        der_app::design::certify::Level::Certified
+    );
+    assert!(f_integral
+        .eigenvalues
+        .as_ref()
+        .is_some_and(|e| e.len() == 5 && e.iter().all(|v| v.re < 0.0)));
+    // Vector control has no data design: no eigenvalues reported.
+    assert!(f_vector.eigenvalues.is_none());
     // 2 % of the 15 A set-point (measured 0.25 A on the default 500-slot
     // window at h = 0.1 ms; 0.12 A on the paper's 50 samples at 0.5 ms).
     assert!(f_adapt.steady_after < 0.3, "{}", f_adapt.steady_after);
@@ -107,7 +139,15 @@ fn grid_changes_parse_and_bad_ones_are_errors() {
         "vg-sag:0.8".parse::<GridChange>(),
         Ok(GridChange::VoltageSag { pu: 0.8 })
     );
-    for bad in ["lg-x0", "lg-xfoo", "vg-sag:2", "weak"] {
+    assert_eq!(
+        "r-x1.5".parse::<GridChange>(),
+        Ok(GridChange::Resistance { factor: 1.5 })
+    );
+    assert_eq!(
+        "fg-step:0.5".parse::<GridChange>(),
+        Ok(GridChange::Frequency { hz: 0.5 })
+    );
+    for bad in ["lg-x0", "lg-xfoo", "vg-sag:2", "weak", "r-x-1", "fg-step:9"] {
         let e = bad.parse::<GridChange>().expect_err(bad);
         assert!(e.contains(bad), "{e}");
     }

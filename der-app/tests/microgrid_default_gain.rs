@@ -44,3 +44,44 @@ fn default_gain_is_designed_and_tracks_the_power_steps() {
         assert!(rtf > 0.0 && rtf < 20.0, "real-time factor {rtf}");
     }
 }
+
+/// `auto` runs the plain and the integral-action design, keeps the one with
+/// the smaller tracking score and says which; each forced choice runs its
+/// own design.
+#[test]
+fn the_default_design_is_the_better_tracker_and_says_so() {
+    use der_app::studies::microgrid::{tracking_score, DesignChoice};
+    let cfg = paper(ConverterKind::Averaged);
+    let auto = run_study(&cfg, &StudySettings::default()).expect("auto");
+    let plain = run_study(
+        &cfg,
+        &StudySettings {
+            design: DesignChoice::Plain,
+            ..StudySettings::default()
+        },
+    )
+    .expect("plain");
+    let integral = run_study(
+        &cfg,
+        &StudySettings {
+            design: DesignChoice::Integral,
+            ..StudySettings::default()
+        },
+    )
+    .expect("integral");
+    assert!(plain.k_i.is_none());
+    assert!(integral.k_i.is_some(), "{}", integral.selection);
+    let (sp, si) = (tracking_score(&plain.run), tracking_score(&integral.run));
+    let sa = tracking_score(&auto.run);
+    assert!(sp.is_finite() && si.is_finite(), "{sp} {si}");
+    assert_eq!(sa, sp.min(si), "auto keeps the better score");
+    let chosen = if si < sp { "integral" } else { "plain" };
+    assert!(
+        auto.selection.contains(&format!("the {chosen} design"))
+            && auto.selection.contains("plain ")
+            && auto.selection.contains("integral "),
+        "{}",
+        auto.selection
+    );
+    assert!(auto.summary().contains(&auto.selection));
+}

@@ -15,6 +15,7 @@ use super::{
     arg_err, load_config, parse_gain_inline, read_gain_file, BridgeArg, Cli, CliError,
     ConverterArg, Outcome,
 };
+use crate::cli::values::DesignArg;
 use crate::params::ConfigError;
 use crate::report::ReportWriter;
 use crate::sim::SimStatus;
@@ -50,6 +51,11 @@ pub struct MicrogridArgs {
     /// Inner-loop bandwidth (rad/s) the outer loops are tuned against.
     #[arg(long)]
     pub inner_bandwidth: Option<f64>,
+    /// The data-driven design when no gain is given: `auto` runs the plain
+    /// and the integral-action design and keeps the one that tracks P and Q
+    /// better (the summary says which, with both scores).
+    #[arg(long, value_enum, default_value_t = DesignArg::Auto, conflicts_with_all = ["gain", "k"])]
+    pub design: DesignArg,
 }
 
 /// Run `der microgrid`.
@@ -91,6 +97,7 @@ pub fn run_command(cli: &Cli, a: &MicrogridArgs) -> Result<Outcome, CliError> {
         k,
         no_pq: a.no_pq,
         inner_bandwidth: a.inner_bandwidth,
+        design: a.design.into(),
     };
     let study = run_study(&cfg, &settings).map_err(|e| match e {
         // The study names its settings; here they are flags.

@@ -102,3 +102,26 @@ impl From<ExcitationArg> for ExcitationKind {
         }
     }
 }
+
+/// Which data-driven design the microgrid's DER runs (`--design`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum DesignArg {
+    /// Both; keep the better P/Q tracker.
+    #[default]
+    Auto,
+    /// State feedback K.
+    Plain,
+    /// K with integral action K_i.
+    Integral,
+}
+
+impl From<DesignArg> for crate::studies::microgrid::DesignChoice {
+    fn from(a: DesignArg) -> Self {
+        use crate::studies::microgrid::DesignChoice;
+        match a {
+            DesignArg::Auto => DesignChoice::Auto,
+            DesignArg::Plain => DesignChoice::Plain,
+            DesignArg::Integral => DesignChoice::Integral,
+        }
+    }
+}

@@ -968,7 +968,7 @@ pub fn integral_design(
             },
             bound: BoundRequest::Derive,
             form: data_form(x.derivative, x.h, x.stride),
-            prior: cfg.prior.clone(),
+            prior: cfg.prior,
             truth_known: true,
             margin: false,
         },

@@ -18,6 +18,7 @@
 use crate::microgrid::{run, summary, trajectory_csv, MicrogridRun, References};
 
 use super::StudyError;
+use crate::control::integral::IntegralFeedback;
 use crate::control::pq::{PqController, PqSample, PqSettings, PqStep};
 use crate::data::experiment::{run_experiment, DesignData};
 use crate::design::{design, DesignOutcome};
@@ -38,9 +39,34 @@ pub enum GainSource {
     Designed(Box<DesignOutcome>),
 }
 
+/// Which data-driven design the DER runs when no gain is given.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DesignChoice {
+    /// Design both, run both, keep the one that tracks P and Q better
+    /// (smaller sum of the segments' RMS P and Q errors).
+    #[default]
+    Auto,
+    /// State feedback K (decay + gain limit).
+    Plain,
+    /// K with integral action on the current errors (the augmented design).
+    Integral,
+}
+
+impl std::fmt::Display for DesignChoice {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            DesignChoice::Auto => "auto",
+            DesignChoice::Plain => "plain",
+            DesignChoice::Integral => "integral",
+        })
+    }
+}
+
 /// Settings of a microgrid study beyond the config.
 #[derive(Debug, Clone, Default)]
 pub struct StudySettings {
+    /// The design when no gain is given.
+    pub design: DesignChoice,
     /// A gain that overrides the data-driven default.
     pub k: Option<Gain>,
     /// No P/Q outer loops: references -> eq. (5) -> current set-points.
@@ -57,6 +83,10 @@ pub struct MicrogridStudy {
     pub config: Config,
     /// The DER's gain.
     pub k: Gain,
+    /// Its integral gain, when the integral design runs.
+    pub k_i: Option<crate::sim::IntegralGain>,
+    /// Which design ran and why (the scores of `auto`).
+    pub selection: String,
     /// Its origin (with the design's verdict when designed).
     pub source: GainSource,
     /// Controller description.
@@ -75,6 +105,14 @@ pub const DEFAULT_GAIN_PLANT: PlantKind = PlantKind::Filtered;
 /// DER's plant at the microgrid's initial operating point (p0, q0), then the
 /// decay + gain-limit program.
 pub fn design_default_gain(cfg: &Config) -> Result<(DesignOutcome, DesignData), StudyError> {
+    design_default(cfg, false)
+}
+
+/// [`design_default_gain`], with integral action when `integral`.
+pub fn design_default(
+    cfg: &Config,
+    integral: bool,
+) -> Result<(DesignOutcome, DesignData), StudyError> {
     let mp = &cfg.microgrid;
     let eq = equilibrium::from_power(&cfg.plant, mp.p0, mp.q0)?;
     let mut c = cfg.clone();
@@ -84,46 +122,45 @@ pub fn design_default_gain(cfg: &Config) -> Result<(DesignOutcome, DesignData), 
     };
     let out = run_experiment(&c, DEFAULT_GAIN_PLANT)?;
     let data = DesignData::from_data_set(&out.data, &c.plant);
-    let o = design(&data, &crate::studies::limited_design_options())?;
+    let options = crate::design::DesignOptions {
+        integral,
+        ..crate::studies::limited_design_options()
+    };
+    let o = design(&data, &options)?;
     Ok((o, data))
 }
 
-/// Run the study: the gain (given or designed), the outer loops, the run.
-pub fn run_study(cfg: &Config, settings: &StudySettings) -> Result<MicrogridStudy, StudyError> {
-    cfg.validate()?;
-    let (k, source) = match settings.k {
-        Some(k) => (k, GainSource::Given),
-        None => {
-            let (o, _) = design_default_gain(cfg)?;
-            let Some(k) = o.k else {
-                return Err(StudyError::Setting {
-                    setting: "k",
-                    message: format!(
-                        "the data-driven design of the DER's default gain gave no K ({}); give one",
-                        o.verdict()
-                    ),
-                });
-            };
-            (k, GainSource::Designed(Box::new(o)))
-        }
-    };
-    let mp = cfg.microgrid.clone();
-    let eq = equilibrium::from_power(&cfg.plant, mp.p0, mp.q0)?;
-    let inner = StateFeedback {
-        nominal: cfg.plant,
-        target: eq,
-        gain: Some(k),
-    };
+/// One candidate run: the run, the outer loops' log, the controller text.
+type CandidateRun = (MicrogridRun, Vec<PqSample>, String);
+
+/// The sum over the segments of the RMS P (W) and Q (VAR) errors; infinite
+/// when the run did not complete.
+pub fn tracking_score(run: &MicrogridRun) -> f64 {
+    if run.status != crate::sim::SimStatus::Completed {
+        return f64::INFINITY;
+    }
+    run.tracking
+        .iter()
+        .map(|s| s.rms_error[0] + s.rms_error[1])
+        .sum()
+}
+
+/// Run the network with `inner` as the current controller (with or without
+/// the P/Q loops); `slowest` is the inner loop's slowest |Re lambda|.
+fn run_with<C: crate::sim::Controller>(
+    cfg: &Config,
+    settings: &StudySettings,
+    mut inner: C,
+    slowest: Result<f64, String>,
+    name: &str,
+) -> Result<CandidateRun, StudyError> {
     if settings.no_pq {
-        let mut ctl = inner;
-        return Ok(MicrogridStudy {
-            config: cfg.clone(),
-            k,
-            source,
-            controller: "state feedback K, references through eq. (5)".into(),
-            run: run(cfg, &mut ctl, References::PowerToCurrents)?,
-            pq_log: Vec::new(),
-        });
+        let run = run(cfg, &mut inner, References::PowerToCurrents)?;
+        return Ok((
+            run,
+            Vec::new(),
+            format!("{name}, references through eq. (5)"),
+        ));
     }
     let wi = match settings.inner_bandwidth {
         Some(w) if w.is_finite() && w > 0.0 => w,
@@ -133,23 +170,13 @@ pub fn run_study(cfg: &Config, settings: &StudySettings) -> Result<MicrogridStud
                 message: format!("{w}: must be > 0"),
             })
         }
-        None => {
-            let (am, bm) = LumpedModel::new(cfg.plant).linearize(&eq.xe, &eq.ue);
-            let ev = crate::num::closed_loop_eigenvalues(&am, &bm, &k);
-            let slowest = ev.iter().map(|e| -e.0).fold(f64::INFINITY, f64::min);
-            if !(slowest.is_finite() && slowest > 0.0) {
-                return Err(StudyError::Setting {
-                    setting: "k",
-                    message: format!(
-                        "A + B K is not stable at the initial equilibrium (eigenvalues {}); \
-                         give an inner bandwidth or run without the P/Q loops",
-                        format::eigenvalues(&ev)
-                    ),
-                });
-            }
-            slowest
-        }
+        None => slowest.map_err(|message| StudyError::Setting {
+            setting: "k",
+            message,
+        })?,
     };
+    let mp = &cfg.microgrid;
+    let eq = equilibrium::from_power(&cfg.plant, mp.p0, mp.q0)?;
     let mut pq = PqSettings::ten_times_slower(wi, cfg.switched.period(), cfg);
     // The switched model's PLL at the PCC already supplies delta.
     pq.pll = None;
@@ -161,16 +188,150 @@ pub fn run_study(cfg: &Config, settings: &StudySettings) -> Result<MicrogridStud
     )?;
     let mut ctl = PqController::new(inner, pq, mp.p0, mp.q0, steps, eq.ue, log_every)?;
     let run = run(cfg, &mut ctl, References::OwnedByController)?;
-    Ok(MicrogridStudy {
-        config: cfg.clone(),
-        k,
-        source,
-        controller: format!(
-            "state feedback K in P/Q outer loops (wi = {wi:.1} rad/s, wo = {:.1} rad/s)",
+    Ok((
+        run,
+        ctl.log,
+        format!(
+            "{name} in P/Q outer loops (wi = {wi:.1} rad/s, wo = {:.1} rad/s)",
             pq.outer_bandwidth
         ),
+    ))
+}
+
+/// The slowest |Re lambda| of a stable loop, or why it is not stable.
+fn slowest_mode(ev: &[(f64, f64)]) -> Result<f64, String> {
+    let slowest = ev.iter().map(|e| -e.0).fold(f64::INFINITY, f64::min);
+    if slowest.is_finite() && slowest > 0.0 {
+        Ok(slowest)
+    } else {
+        Err(format!(
+            "the loop is not stable at the initial equilibrium (eigenvalues {}); give an inner \
+             bandwidth or run without the P/Q loops",
+            format::eigenvalues(ev)
+        ))
+    }
+}
+
+/// Run the study: the gain (given or designed), the outer loops, the run.
+/// Without a given gain the design is `settings.design`; `auto` runs the
+/// plain and the integral design and keeps the better tracker.
+pub fn run_study(cfg: &Config, settings: &StudySettings) -> Result<MicrogridStudy, StudyError> {
+    cfg.validate()?;
+    let mp = cfg.microgrid.clone();
+    let eq = equilibrium::from_power(&cfg.plant, mp.p0, mp.q0)?;
+    let (am, bm) = LumpedModel::new(cfg.plant).linearize(&eq.xe, &eq.ue);
+    let plain = |k: Gain| StateFeedback {
+        nominal: cfg.plant,
+        target: eq,
+        gain: Some(k),
+    };
+    let plain_slowest = |k: &Gain| slowest_mode(&crate::num::closed_loop_eigenvalues(&am, &bm, k));
+    if let Some(k) = settings.k {
+        let (run, pq_log, controller) = run_with(
+            cfg,
+            settings,
+            plain(k),
+            plain_slowest(&k),
+            "state feedback K",
+        )?;
+        return Ok(MicrogridStudy {
+            config: cfg.clone(),
+            k,
+            k_i: None,
+            selection: "the given gain".into(),
+            source: GainSource::Given,
+            controller,
+            run,
+            pq_log,
+        });
+    }
+    let wanted: &[bool] = match settings.design {
+        DesignChoice::Auto => &[false, true],
+        DesignChoice::Plain => &[false],
+        DesignChoice::Integral => &[true],
+    };
+    let mut candidates = Vec::new();
+    let mut refused = Vec::new();
+    for &integral in wanted {
+        let (o, _) = design_default(cfg, integral)?;
+        let label = if integral { "integral" } else { "plain" };
+        let Some(k) = o.k else {
+            refused.push(format!("{label}: no K ({})", o.verdict()));
+            continue;
+        };
+        let candidate = match o.k_i {
+            Some(ki) if integral => {
+                // The integrators' slowest mode on the lumped model (about
+                // -0.01 rad/s for the filtered plant's data) says little about
+                // the inner loop on the DER's own plant; the outer loops are
+                // tuned against the decay rate the program imposes instead.
+                let alpha = match crate::studies::limited_design_options().program {
+                    crate::design::ProgramChoice::Limited { alpha, .. } => alpha,
+                    _ => 50.0,
+                };
+                let inner =
+                    IntegralFeedback::new(cfg.plant, eq, k, ki, cfg.switched.period(), cfg.limits);
+                run_with(
+                    cfg,
+                    settings,
+                    inner,
+                    Ok(alpha),
+                    "state feedback K with integral action K_i",
+                )?
+            }
+            _ => run_with(
+                cfg,
+                settings,
+                plain(k),
+                plain_slowest(&k),
+                "state feedback K",
+            )?,
+        };
+        let score = tracking_score(&candidate.0);
+        candidates.push((label, o, candidate, score));
+    }
+    if candidates.is_empty() {
+        return Err(StudyError::Setting {
+            setting: "k",
+            message: format!(
+                "the data-driven design of the DER's default gain gave no K ({}); give one",
+                refused.join("; ")
+            ),
+        });
+    }
+    let scores: Vec<String> = candidates
+        .iter()
+        .map(|(l, _, _, sc)| format!("{l} {sc:.1}"))
+        .collect();
+    let best = candidates
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1 .3.total_cmp(&b.1 .3))
+        .map(|(i, _)| i)
+        .unwrap_or(0);
+    let (label, o, (run, pq_log, controller), _) = candidates.swap_remove(best);
+    let selection = match settings.design {
+        DesignChoice::Auto => format!(
+            "the {label} design: it tracks better (sum of the segments' RMS P and Q errors, \
+             W + VAR: {}){}",
+            scores.join(", "),
+            if refused.is_empty() {
+                String::new()
+            } else {
+                format!("; {}", refused.join("; "))
+            }
+        ),
+        _ => format!("the {label} design (--design {})", settings.design),
+    };
+    Ok(MicrogridStudy {
+        config: cfg.clone(),
+        k: o.k.unwrap_or_default(),
+        k_i: o.k_i,
+        selection,
+        source: GainSource::Designed(Box::new(o)),
+        controller,
         run,
-        pq_log: ctl.log,
+        pq_log,
     })
 }
 
@@ -185,8 +346,16 @@ impl MicrogridStudy {
         format!(
             "K designed at run time from a data experiment on the DER's plant ({} model, \
              operating point P = {} W, Q = {} VAR) with specs/der_program20_limited.lmi \
-             (alpha 50, kmax 1000)",
-            DEFAULT_GAIN_PLANT, self.config.microgrid.p0, self.config.microgrid.q0,
+             (alpha 50, kmax 1000){}; runs {}",
+            DEFAULT_GAIN_PLANT,
+            self.config.microgrid.p0,
+            self.config.microgrid.q0,
+            if self.k_i.is_some() {
+                ", on the state augmented with the integrals of the current errors"
+            } else {
+                ""
+            },
+            self.selection,
         )
     }
 
