@@ -399,3 +399,63 @@ fn design_options_on_success_and_the_levels_they_give() {
         stdout(&o)
     );
 }
+
+/// `der design --integral --out` writes K and K_i; `der validate --gain`
+/// runs K with K_i; a command that runs K alone refuses the file instead of
+/// dropping K_i.
+#[test]
+fn integral_designs_carry_k_i_through_the_gain_file() {
+    let data = tmp("integral_data.csv");
+    let o = der(&["collect", "--out", data.to_str().expect("utf8")]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let gain = tmp("integral_gain.json");
+    let o = der(&[
+        "design",
+        "--data",
+        data.to_str().expect("utf8"),
+        "--integral",
+        "--decay",
+        "50",
+        "--kmax",
+        "1000",
+        "--no-margin",
+        "--out",
+        gain.to_str().expect("utf8"),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    assert!(stdout(&o).contains("K_i = [["), "{}", stdout(&o));
+    assert!(
+        stdout(&o).contains("eig(A_a + B_a [K K_i])"),
+        "{}",
+        stdout(&o)
+    );
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&gain).expect("gain file")).expect("json");
+    assert_eq!(j["K_i"].as_array().map(|r| r.len()), Some(2), "{j}");
+    assert_eq!(j["level"], "certified");
+    let out = tmp("integral_validate");
+    let o = der(&[
+        "validate",
+        "--gain",
+        gain.to_str().expect("utf8"),
+        "--no-pq",
+        "--out",
+        out.to_str().expect("utf8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s = stdout(&o);
+    assert!(s.contains("K_i = [[") && s.contains("(Hurwitz)"), "{s}");
+    let o = der(&[
+        "simulate",
+        "--gain",
+        gain.to_str().expect("utf8"),
+        "--out",
+        tmp("integral_sim.csv").to_str().expect("utf8"),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("--gain") && stderr(&o).contains("K_i"),
+        "{}",
+        stderr(&o)
+    );
+}

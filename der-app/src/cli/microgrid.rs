@@ -12,7 +12,7 @@
 //! go through eq. (5) straight to the current set-points.
 
 use super::{
-    arg_err, load_config, parse_gain_inline, read_gain_file, BridgeArg, Cli, CliError,
+    arg_err, load_config, parse_gain_inline, read_gains_file, BridgeArg, Cli, CliError,
     ConverterArg, Outcome,
 };
 use crate::cli::values::DesignArg;
@@ -29,8 +29,9 @@ pub struct MicrogridArgs {
     /// Output directory (created if missing).
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
-    /// Gain K (2 x 3) as JSON: [[..],[..]] or {"K": [[..],[..]]} [default:
-    /// designed from data at run time].
+    /// Gain K (2 x 3) as JSON: [[..],[..]] or {"K": [[..],[..]]}, with K_i
+    /// (integral action) when the file has it [default: designed from data
+    /// at run time].
     #[arg(long, value_name = "FILE", conflicts_with = "k")]
     pub gain: Option<PathBuf>,
     /// Gain K inline: "k11,k12,k13;k21,k22,k23" [default: designed from data].
@@ -88,13 +89,17 @@ pub fn run_command(cli: &Cli, a: &MicrogridArgs) -> Result<Outcome, CliError> {
         }
         _ => CliError::Config(e),
     })?;
-    let k = match (&a.gain, &a.k) {
-        (Some(p), _) => Some(read_gain_file(p)?),
-        (None, Some(k)) => Some(parse_gain_inline(k)?),
-        (None, None) => None,
+    let (k, k_i) = match (&a.gain, &a.k) {
+        (Some(p), _) => {
+            let (k, k_i) = read_gains_file(p)?;
+            (Some(k), k_i)
+        }
+        (None, Some(k)) => (Some(parse_gain_inline(k)?), None),
+        (None, None) => (None, None),
     };
     let settings = StudySettings {
         k,
+        k_i,
         no_pq: a.no_pq,
         inner_bandwidth: a.inner_bandwidth,
         design: a.design.into(),

@@ -15,7 +15,9 @@ use crate::data::experiment::{run_experiment, ExperimentError};
 use crate::equilibrium::{self, Equilibrium, EquilibriumError};
 use crate::params::{Config, ConfigError, EventSpec, NoiseKind, PlantParam};
 use crate::plant::{INPUTS, STATES};
-use crate::sim::{simulate, Gain, PlantKind, Scenario, SimError, SimStatus, StateFeedback};
+use crate::sim::{
+    simulate, Gain, IntegralGain, PlantKind, Scenario, SimError, SimStatus, StateFeedback,
+};
 use clap::{Args, Parser, Subcommand};
 use std::path::{Path, PathBuf};
 
@@ -353,7 +355,8 @@ pub fn parse_gain_inline(s: &str) -> Result<Gain, CliError> {
     Ok(k)
 }
 
-/// The gain file: `[[..3], [..3]]` or an object with key `K` or `k`.
+/// The gain file: `[[..3], [..3]]` or an object with key `K` or `k` (and
+/// `K_i` for an integral-action design, as `der design --integral --out` writes).
 #[derive(serde::Deserialize)]
 #[serde(untagged)]
 enum GainFile {
@@ -367,8 +370,53 @@ enum GainFile {
     },
 }
 
-/// Read a gain file: JSON [[..3],[..3]] or an object with key `K` or `k`.
+/// The `K_i` entry of a gain file, when it has one.
+#[derive(serde::Deserialize)]
+struct IntegralEntry {
+    #[serde(rename = "K_i")]
+    k_i: Option<Vec<Vec<f64>>>,
+}
+
+/// Read a gain file that may carry K_i (commands that run integral action).
+pub fn read_gains_file(path: &Path) -> Result<(Gain, Option<IntegralGain>), CliError> {
+    let k = read_k(path)?;
+    let name = path.display().to_string();
+    let text =
+        crate::files::read_input(path).map_err(|e| arg_err("--gain", format!("{name}: {e}")))?;
+    let k_i = match serde_json::from_str::<IntegralEntry>(&text) {
+        Ok(IntegralEntry { k_i: Some(rows) }) => {
+            if rows.len() != 2 || rows.iter().any(|r| r.len() != 2) {
+                return Err(arg_err(
+                    "--gain",
+                    format!("{name}: K_i must be 2 x 2, [[ki11, ki12], [ki21, ki22]]"),
+                ));
+            }
+            Some([[rows[0][0], rows[0][1]], [rows[1][0], rows[1][1]]])
+        }
+        Ok(IntegralEntry { k_i: None }) | Err(_) => None,
+    };
+    Ok((k, k_i))
+}
+
+/// Read a gain file for a command that runs u = ue + K x~ only: a file with
+/// K_i is refused (its integral action would be dropped).
 pub fn read_gain_file(path: &Path) -> Result<Gain, CliError> {
+    match read_gains_file(path)? {
+        (k, None) => Ok(k),
+        (_, Some(_)) => Err(arg_err(
+            "--gain",
+            format!(
+                "{}: the file carries K_i (an integral-action design); this command runs \
+                 u = ue + K (x - xe) only and would drop it: use `der validate --gain` or \
+                 `der microgrid --gain`, which run K with K_i",
+                path.display()
+            ),
+        )),
+    }
+}
+
+/// K of a gain file: JSON [[..3],[..3]] or an object with key `K` or `k`.
+fn read_k(path: &Path) -> Result<Gain, CliError> {
     let name = path.display().to_string();
     let text =
         crate::files::read_input(path).map_err(|e| arg_err("--gain", format!("{name}: {e}")))?;
@@ -752,6 +800,7 @@ fn run_design(cli: &Cli, a: &design::DesignArgs) -> Result<Outcome, CliError> {
         if let Some(k) = o.k {
             let json = serde_json::json!({
                 "K": k,
+                "K_i": o.k_i,
                 "certified": cert.level == crate::design::certify::Level::Certified,
                 "level": cert.level,
             });

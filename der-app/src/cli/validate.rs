@@ -3,13 +3,13 @@
 
 use super::PlantArg;
 use crate::cli::{
-    apply_noise, arg_err, load_config, parse_gain_inline, parse_noise, read_gain_file, Cli,
-    CliError, Outcome,
+    apply_noise, arg_err, load_config, parse_gain_inline, parse_noise, read_gain_file,
+    read_gains_file, Cli, CliError, Outcome,
 };
 use crate::data::csv::read_data_set;
 use crate::data::experiment::DesignData;
 use crate::params::NoiseKind;
-use crate::sim::Gain;
+use crate::sim::{Gain, IntegralGain};
 use crate::studies::validation::{run_compare, run_validate, scenarios, ValidateOptions};
 use crate::validate::standard_bandwidths;
 use clap::Args;
@@ -18,7 +18,8 @@ use std::path::PathBuf;
 /// The gain K, from a file or inline.
 #[derive(Debug, Args)]
 pub struct GainArgs {
-    /// Gain K (2 x 3) as JSON: [[..],[..]] or {"K": [[..],[..]]}.
+    /// Gain K (2 x 3) as JSON: [[..],[..]] or {"K": [[..],[..]]}; `der
+    /// validate` also runs K_i when the file has it (`der design --integral --out`).
     #[arg(long, value_name = "FILE", conflicts_with = "k")]
     pub gain: Option<PathBuf>,
     /// Gain K inline: "k11,k12,k13;k21,k22,k23".
@@ -31,6 +32,15 @@ impl GainArgs {
         match (&self.gain, &self.k) {
             (Some(p), _) => Ok(Some(read_gain_file(p)?)),
             (None, Some(k)) => Ok(Some(parse_gain_inline(k)?)),
+            (None, None) => Ok(None),
+        }
+    }
+
+    /// K and, from a file of an integral-action design, K_i.
+    fn read_with_integral(&self) -> Result<Option<(Gain, Option<IntegralGain>)>, CliError> {
+        match (&self.gain, &self.k) {
+            (Some(p), _) => Ok(Some(read_gains_file(p)?)),
+            (None, Some(k)) => Ok(Some((parse_gain_inline(k)?, None))),
             (None, None) => Ok(None),
         }
     }
@@ -119,7 +129,7 @@ pub fn validate(cli: &Cli, a: &ValidateArgs) -> Result<Outcome, CliError> {
         apply_noise(&mut cfg, kind, v);
     }
     cfg.validate()?;
-    let k = a.gain.read()?.ok_or_else(|| {
+    let (k, k_i) = a.gain.read_with_integral()?.ok_or_else(|| {
         arg_err(
             "--gain",
             "validate needs a gain: --gain FILE or --k \"...\"",
@@ -141,6 +151,7 @@ pub fn validate(cli: &Cli, a: &ValidateArgs) -> Result<Outcome, CliError> {
         data,
         dd_scale,
         summary: true,
+        integral: k_i,
     };
     let s = run_validate(&cfg, &k, &opts, &a.out)?;
     Ok(Outcome::of_run(s.text, s.diverged))

@@ -136,6 +136,32 @@ impl Controller for IntegralFeedback {
     }
 }
 
+/// Either feedback law, for code that runs a designed gain with or without
+/// integral action.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Feedback {
+    /// u = ue + K (y - xe).
+    Plain(crate::sim::StateFeedback),
+    /// u = ue + K (y - xe) + K_i z.
+    Integral(IntegralFeedback),
+}
+
+impl Controller for Feedback {
+    fn update(&mut self, t: f64, y: &State) -> Input {
+        match self {
+            Feedback::Plain(c) => c.update(t, y),
+            Feedback::Integral(c) => c.update(t, y),
+        }
+    }
+
+    fn set_point(&mut self, t: f64, sp: SetPoint) -> Result<(), SimError> {
+        match self {
+            Feedback::Plain(c) => c.set_point(t, sp),
+            Feedback::Integral(c) => c.set_point(t, sp),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

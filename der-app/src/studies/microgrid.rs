@@ -69,6 +69,8 @@ pub struct StudySettings {
     pub design: DesignChoice,
     /// A gain that overrides the data-driven default.
     pub k: Option<Gain>,
+    /// With `k`: its integral gain (integral action).
+    pub k_i: Option<crate::sim::IntegralGain>,
     /// No P/Q outer loops: references -> eq. (5) -> current set-points.
     pub no_pq: bool,
     /// Inner bandwidth the outer loops are tuned against (rad/s) [default:
@@ -227,17 +229,36 @@ pub fn run_study(cfg: &Config, settings: &StudySettings) -> Result<MicrogridStud
     };
     let plain_slowest = |k: &Gain| slowest_mode(&crate::num::closed_loop_eigenvalues(&am, &bm, k));
     if let Some(k) = settings.k {
-        let (run, pq_log, controller) = run_with(
-            cfg,
-            settings,
-            plain(k),
-            plain_slowest(&k),
-            "state feedback K",
-        )?;
+        let (run, pq_log, controller) = match settings.k_i {
+            Some(ki) => {
+                let ev: Vec<(f64, f64)> =
+                    crate::design::integral::closed_loop_eigenvalues(&am, &bm, &k, &ki)
+                        .unwrap_or_default()
+                        .iter()
+                        .map(|e| (e.re, e.im))
+                        .collect();
+                let inner =
+                    IntegralFeedback::new(cfg.plant, eq, k, ki, cfg.switched.period(), cfg.limits);
+                run_with(
+                    cfg,
+                    settings,
+                    inner,
+                    slowest_mode(&ev),
+                    "state feedback K with integral action K_i",
+                )?
+            }
+            None => run_with(
+                cfg,
+                settings,
+                plain(k),
+                plain_slowest(&k),
+                "state feedback K",
+            )?,
+        };
         return Ok(MicrogridStudy {
             config: cfg.clone(),
             k,
-            k_i: None,
+            k_i: settings.k_i,
             selection: "the given gain".into(),
             source: GainSource::Given,
             controller,
@@ -361,11 +382,19 @@ impl MicrogridStudy {
 
     /// Which K ran, and what its design certified.
     pub fn gain_description(&self) -> String {
+        let gains = match &self.k_i {
+            Some(ki) => format!(
+                "{}, K_i = {}",
+                gain_text(&self.k),
+                format::integral_gain(ki)
+            ),
+            None => gain_text(&self.k),
+        };
         match &self.source {
-            GainSource::Given => format!("{} (given with --k / --gain)\n", gain_text(&self.k)),
+            GainSource::Given => format!("{gains} (given with --k / --gain)\n"),
             GainSource::Designed(o) => format!(
                 "{}; {}\n{}\n",
-                gain_text(&self.k),
+                gains,
                 self.gain_origin(),
                 format::verdict(o)
             ),

@@ -385,6 +385,7 @@ pub fn run_report(
                 dd_scale: options.dr,
                 // K, eig(A + B K) and the remainder test are in the design's summary.
                 summary: false,
+                integral: None,
             };
             let v = run_validate(cfg, &k, &vopts, &out.join(dir))?;
             diverged |= v.diverged;

@@ -2,6 +2,7 @@
 //! gain K, write the report directory, and return the terminal summary.
 
 use super::StudyError;
+use crate::control::integral::{Feedback, IntegralFeedback};
 use crate::control::{PqSettings, VectorControl, VectorSettings};
 use crate::data::experiment::DesignData;
 use crate::design::remainder::{paper_dr, remainder_test_design, RemainderTest};
@@ -10,7 +11,8 @@ use crate::params::Config;
 use crate::plant::LumpedModel;
 use crate::report::figures::{comparison_figure, currents_figure, pq_comparison_figure, pq_figure};
 use crate::report::{format, ReportWriter, Table};
-use crate::sim::{Gain, PlantKind, StateFeedback};
+use crate::sim::{Gain, IntegralGain, PlantKind, StateFeedback};
+use crate::validate::validate_controller;
 use crate::validate::{
     bandwidth_from_settling, closed_loop_eigenvalues, compare, pq_tracking, scenario_for, validate,
     PqReport, PqScenario, ValidateError, ValidationReport, ValidationScenario,
@@ -40,6 +42,33 @@ pub struct ValidateOptions {
     /// Put K, eig(A + B K) and the remainder test in the terminal text (the
     /// sub-report always has them); off where a design summary printed them.
     pub summary: bool,
+    /// K_i of an integral-action design: the controller is then u = ue +
+    /// K x~ + K_i z ([`IntegralFeedback`]).
+    pub integral: Option<IntegralGain>,
+}
+
+/// The controller of a validation: K, with K_i when given.
+fn feedback(
+    cfg: &Config,
+    k: &Gain,
+    k_i: Option<&IntegralGain>,
+    eq: crate::equilibrium::Equilibrium,
+) -> Feedback {
+    match k_i {
+        Some(ki) => Feedback::Integral(IntegralFeedback::new(
+            cfg.plant,
+            eq,
+            *k,
+            *ki,
+            cfg.simulation.controller_period,
+            cfg.limits,
+        )),
+        None => Feedback::Plain(StateFeedback {
+            nominal: cfg.plant,
+            target: eq,
+            gain: Some(*k),
+        }),
+    }
 }
 
 fn gain_text(k: &Gain) -> String {
@@ -108,9 +137,18 @@ pub fn metrics_table(r: &ValidationReport) -> Table {
     t
 }
 
-fn eigen_text(cfg: &Config, k: &Gain) -> Result<String, ValidateError> {
+fn eigen_text(cfg: &Config, k: &Gain, k_i: Option<&IntegralGain>) -> Result<String, ValidateError> {
     let eq = equilibrium::from_currents(&cfg.plant, cfg.setpoint.i_d, cfg.setpoint.i_q)?;
     let (a, b) = LumpedModel::new(cfg.plant).linearize(&eq.xe, &eq.ue);
+    if let Some(ki) = k_i {
+        let ev =
+            crate::design::integral::closed_loop_eigenvalues(&a, &b, k, ki).unwrap_or_default();
+        return Ok(format!(
+            "eig(A_a + B_a [K K_i]), analytic A, B of eq. (13) with the integrators at the \
+             set-point (validation only): {}",
+            format::complex_eigenvalues(&ev)
+        ));
+    }
     let ev = closed_loop_eigenvalues(&a, &b, k);
     Ok(format!(
         "eig(A + B K), analytic A, B of eq. (13) at the set-point (validation only): {}",
@@ -152,17 +190,26 @@ pub fn write_validation(
     opts: &ValidateOptions,
 ) -> Result<StudySummary, StudyError> {
     let mut text = String::new();
+    let ki = opts.integral.as_ref();
+    let gains = match ki {
+        Some(ki) => format!("{}, K_i = {}", gain_text(k), format::integral_gain(ki)),
+        None => gain_text(k),
+    };
     if opts.summary {
-        text.push_str(&format!("{}\n", gain_text(k)));
+        text.push_str(&format!("{gains}\n"));
     }
     w.paragraph(&format!(
-        "Controller u = ue + K (x - xe), sampled every {} s with zero-order hold, on the \
-         nonlinear plant (RK4 step {} s). {}",
+        "Controller u = ue + K (x - xe){}, sampled every {} s with zero-order hold, on the \
+         nonlinear plant (RK4 step {} s). {gains}",
+        if ki.is_some() {
+            " + K_i z, z' = i_ref - i (integral action, conditional integration at the limits)"
+        } else {
+            ""
+        },
         cfg.simulation.controller_period,
         cfg.simulation.step,
-        gain_text(k)
     ));
-    let eig = eigen_text(cfg, k)?;
+    let eig = eigen_text(cfg, k, ki)?;
     w.paragraph(&eig);
     if opts.summary {
         text.push_str(&eig);
@@ -178,7 +225,14 @@ pub fn write_validation(
     let mut diverged = false;
     let mut step_settling = None;
     for sc in &opts.scenarios {
-        let r = validate(cfg, k, sc)?;
+        let r = match ki {
+            Some(_) => {
+                let (_, eq) = scenario_for(cfg, sc)?;
+                let mut ctl = feedback(cfg, k, ki, eq);
+                validate_controller(cfg, "state feedback K with integral action", &mut ctl, sc)?
+            }
+            None => validate(cfg, k, sc)?,
+        };
         diverged |= r.diverged();
         w.heading(&format!("Scenario `{}` ({} plant)", sc.name, sc.plant));
         w.paragraph(&format!(
@@ -212,7 +266,7 @@ pub fn write_validation(
     if opts.pq {
         match step_settling {
             Some(ts) => {
-                let pq = pq_study(cfg, k, ts)?;
+                let pq = pq_study_with(cfg, k, ki, ts)?;
                 diverged |= pq.status != crate::sim::SimStatus::Completed;
                 w.heading("P/Q tracking (paper Section 4.2)");
                 w.paragraph(&pq_text(&pq));
@@ -255,20 +309,28 @@ fn pq_text(pq: &PqReport) -> String {
 /// P/Q tracking with K as inner loop, tuned 10x slower than the inner
 /// bandwidth 4 / ts from the measured current settling time `ts`.
 pub fn pq_study(cfg: &Config, k: &Gain, ts: f64) -> Result<PqReport, ValidateError> {
+    pq_study_with(cfg, k, None, ts)
+}
+
+/// [`pq_study`] with K_i when given (integral action in the inner loop).
+pub fn pq_study_with(
+    cfg: &Config,
+    k: &Gain,
+    k_i: Option<&IntegralGain>,
+    ts: f64,
+) -> Result<PqReport, ValidateError> {
     let wi = bandwidth_from_settling(ts);
     let settings = PqSettings::ten_times_slower(wi, cfg.simulation.controller_period, cfg);
     pq_tracking(
         cfg,
-        "state feedback K",
+        if k_i.is_some() {
+            "state feedback K with integral action"
+        } else {
+            "state feedback K"
+        },
         &PqScenario::paper(),
         settings,
-        |eq| {
-            Ok(StateFeedback {
-                nominal: cfg.plant,
-                target: eq,
-                gain: Some(*k),
-            })
-        },
+        |eq| Ok(feedback(cfg, k, k_i, eq)),
     )
 }
 
@@ -333,7 +395,7 @@ pub fn write_comparison(
         w.paragraph(&format!(
             "State feedback: {}. {}",
             gain_text(k),
-            eigen_text(cfg, k)?
+            eigen_text(cfg, k, None)?
         ));
     }
     let cmp = compare(cfg, k, bandwidths, scenario)?;
