@@ -167,9 +167,18 @@ mod tests {
         assert_eq!(m[(3, 0)], -1.0);
         assert_eq!(m[(4, 1)], -1.0);
         assert_eq!(m[(3, 3)], 0.0);
-        // No feedback at all: the integrators add two zero eigenvalues.
+        // No feedback at all: the integrators add two zero eigenvalues to
+        // eig(A) = {-1 +- 2i, 0} (a defective triple zero: computed to
+        // about eps^(1/3)).
         let zero = [[0.0; 3]; 2];
         let ev = closed_loop_eigenvalues(&a, &b, &zero, &[[0.0; 2]; 2]).expect("eig");
-        assert_eq!(ev.iter().filter(|e| e.norm() < 1e-12).count(), 3);
+        assert_eq!(ev.iter().filter(|e| e.norm() < 1e-4).count(), 3, "{ev:?}");
+        assert_eq!(
+            ev.iter()
+                .filter(|e| (e.re + 1.0).abs() < 1e-9 && (e.im.abs() - 2.0).abs() < 1e-9)
+                .count(),
+            2,
+            "{ev:?}"
+        );
     }
 }
