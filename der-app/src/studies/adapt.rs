@@ -1128,6 +1128,7 @@ pub fn write_section(
     ));
     let table = comparison_table(runs);
     w.table(&table);
+    w.paragraph(&integral_vs_vector(runs));
     let mut text = table.to_text();
     for a in runs {
         w.heading(&format!("Change: {}", a.change.label()));
@@ -1201,6 +1202,42 @@ pub fn write_section(
         )?;
     }
     Ok(text)
+}
+
+/// Where integral action stands against vector control, counted from the
+/// runs (a sentence for the report): zero steady error, settling after the
+/// change and step overshoot.
+pub fn integral_vs_vector(runs: &[AdaptRun]) -> String {
+    fn pick(a: &AdaptRun, c: Contender) -> Option<&RunFigures> {
+        a.contenders
+            .iter()
+            .position(|x| *x == c)
+            .map(|i| &a.figures[i])
+    }
+    let (mut faster, mut less_overshoot, mut exact, mut n) = (0, 0, 0, 0);
+    for a in runs {
+        let (Some(fi), Some(fv)) = (pick(a, Contender::Integral), pick(a, Contender::Vector))
+        else {
+            continue;
+        };
+        n += 1;
+        if fi.steady_after < 0.01 {
+            exact += 1;
+        }
+        let s = |f: &RunFigures| f.settling_after_change.unwrap_or(f64::INFINITY);
+        if s(fv) < s(fi) {
+            faster += 1;
+        }
+        let o = |f: &RunFigures| f.step_overshoot.unwrap_or(0.0);
+        if o(fv) < o(fi) {
+            less_overshoot += 1;
+        }
+    }
+    format!(
+        "Across the {n} changes: integral action ends with a steady error below 0.01 A in {exact}; \
+         vector control settles faster after the change in {faster} and overshoots the \
+         set-point step less in {less_overshoot} (the integral design is the slower loop there)."
+    )
 }
 
 /// The changes `der adapt` and the report run by default.

@@ -633,10 +633,9 @@ fn adapt_section(w: &mut ReportWriter, cfg: &Config, out: &Path) -> Result<Strin
          integral action (the augmented design from the same data, certified), K re-designed \
          from a 0.1 s data window taken after the change, and dq vector control at a standard \
          tuning (lumped plant; details, the bumpless switch and the figures: \
-         [adapt/report.md](adapt/report.md)). Integral action removes the steady error the \
-         fixed K0 leaves; vector control settles faster after the change (its bandwidth is \
-         higher than the certified design's slowest pole), see the settling columns.",
+         [adapt/report.md](adapt/report.md)).",
     );
     w.table(&comparison_table(&runs));
+    w.paragraph(&crate::studies::adapt::integral_vs_vector(&runs));
     Ok(format!("== adapt\n{text}"))
 }
