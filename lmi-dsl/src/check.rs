@@ -16,6 +16,12 @@
 //!   `||A'z||_inf <= infeas_tol |b'z|`; dual infeasible (unbounded) needs `q'x < 0`
 //!   and `-A x in K` up to `infeas_tol |q'x|`.
 //!
+//! * Second-order and exponential cones ([`crate::ir::ConeConstraint`]) have
+//!   their own residuals ([`tail_membership`]): primal `t - ||v||` and
+//!   `z - y exp(x / y)`, dual `t - ||v||` (self-dual) and `e w + u exp(v / u)`
+//!   (`u < 0`), each against the same relative tolerances; they take part in
+//!   the infeasibility certificates too.
+//!
 //! A result is *certified* only if every applicable check passes.
 
 use faer::{Mat, Side};
@@ -23,7 +29,7 @@ use serde::Serialize;
 
 use crate::compile::svec::smat;
 use crate::compile::{dot, Cone, ConicProblem};
-use crate::ir::{ConstraintKind, Problem, Span};
+use crate::ir::{ConeKind, ConstraintKind, Problem, Span};
 use crate::solve::{SolveResult, SolveStatus};
 
 /// Tolerances of the check (all relative, see the module doc).
@@ -76,6 +82,51 @@ pub struct DualBlockCheck {
     pub passed: bool,
 }
 
+/// The dual check of one second-order or exponential cone.
+#[derive(Clone, Debug, Serialize)]
+pub struct TailConeCheck {
+    /// Index into `Problem::cones`.
+    pub cone: usize,
+    pub kind: ConeKind,
+    pub min_value: f64,
+    pub tolerance: f64,
+    pub passed: bool,
+}
+
+/// Membership value of `v` in a second-order or exponential cone (`dual`:
+/// in its dual cone); `>= 0` means inside. Second-order (self-dual):
+/// `v_0 - ||v_1..||`. Exponential, `(x, y, z)`: `z - y exp(x / y)` for
+/// `y > 0`, `min(-x, z)` for `y = 0`, `y` for `y < 0`. Its dual,
+/// `(u, v, w)`: `e w + u exp(v / u)` for `u < 0`, `min(v, w)` for `u = 0`,
+/// `-u` for `u > 0`.
+pub fn tail_membership(kind: ConeKind, v: &[f64], dual: bool) -> f64 {
+    match kind {
+        ConeKind::SecondOrder => {
+            let t = v.first().copied().unwrap_or(0.0);
+            let n = v.iter().skip(1).map(|a| a * a).sum::<f64>().sqrt();
+            t - n
+        }
+        ConeKind::Exp => {
+            let (a, b, c) = (v[0], v[1], v[2]);
+            if !dual {
+                if b > 0.0 {
+                    c - b * (a / b).exp()
+                } else if b == 0.0 {
+                    (-a).min(c)
+                } else {
+                    b
+                }
+            } else if a < 0.0 {
+                std::f64::consts::E * c + a * (b / a).exp()
+            } else if a == 0.0 {
+                b.min(c)
+            } else {
+                -a
+            }
+        }
+    }
+}
+
 /// Dual feasibility and duality gap.
 #[derive(Clone, Debug, Serialize)]
 pub struct DualCheck {
@@ -83,6 +134,9 @@ pub struct DualCheck {
     pub residual_tolerance: f64,
     pub residual_passed: bool,
     pub blocks: Vec<DualBlockCheck>,
+    /// The second-order and exponential cones.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub tail_cones: Vec<TailConeCheck>,
     /// `q'x` and `-b'z` (clarabel's minimisation form).
     pub primal_cost: f64,
     pub dual_cost: f64,
@@ -212,6 +266,24 @@ pub fn check_primal(source: &Problem, x: &[f64], tol: &CheckTolerances) -> Vec<C
             };
             ConstraintCheck::of(index, c, measure, value, slack, tolerance)
         })
+        .chain(source.cones.iter().enumerate().map(|(k, c)| {
+            let v: Vec<f64> = c.args.iter().map(|e| e.eval(x)).collect();
+            let scale = inf_norm(&v);
+            let tolerance = tol.primal * (1.0 + scale);
+            let slack = tail_membership(c.kind, &v, false);
+            ConstraintCheck {
+                index: source.constraints.len() + k,
+                text: c.origin.text.clone(),
+                span: c.origin.span,
+                kind: c.kind.label(),
+                measure: "cone slack",
+                value: slack,
+                margin: 0.0,
+                slack,
+                tolerance,
+                passed: slack >= -tolerance,
+            }
+        }))
         .collect()
 }
 
@@ -303,17 +375,37 @@ pub fn check_dual(conic: &ConicProblem, res: &SolveResult, tol: &CheckTolerances
             passed: min_value >= -tolerance,
         });
     }
+    let tail_cones: Vec<TailConeCheck> = conic
+        .tail_cones
+        .iter()
+        .map(|t| {
+            let zk = &z[t.first_row..t.first_row + t.dim];
+            let min_value = tail_membership(t.kind, zk, true);
+            let tolerance = tol.dual * (1.0 + inf_norm(zk));
+            TailConeCheck {
+                cone: t.cone,
+                kind: t.kind,
+                min_value,
+                tolerance,
+                passed: min_value >= -tolerance,
+            }
+        })
+        .collect();
     let primal_cost = dot(&conic.q, &res.x);
     let dual_cost = -dot(&conic.b, z);
     let gap = (primal_cost - dual_cost).abs();
     let gap_tolerance = tol.gap * (1.0 + primal_cost.abs() + dual_cost.abs());
     let gap_passed = gap <= gap_tolerance;
-    let passed = residual_passed && gap_passed && blocks.iter().all(|b| b.passed);
+    let passed = residual_passed
+        && gap_passed
+        && blocks.iter().all(|b| b.passed)
+        && tail_cones.iter().all(|b| b.passed);
     DualCheck {
         residual,
         residual_tolerance,
         residual_passed,
         blocks,
+        tail_cones,
         primal_cost,
         dual_cost,
         gap,
@@ -351,6 +443,13 @@ pub fn check_infeasibility(
                 .collect();
             cone_violation = cone_violation.max(-cone_membership(blk.cone, &zk));
         }
+        for tc in &conic.tail_cones {
+            let zk: Vec<f64> = z[tc.first_row..tc.first_row + tc.dim]
+                .iter()
+                .map(|v| v / t.abs())
+                .collect();
+            cone_violation = cone_violation.max(-tail_membership(tc.kind, &zk, true));
+        }
         let passed =
             t > 0.0 && residual <= tol.infeasibility && cone_violation <= tol.infeasibility;
         Some(InfeasibilityCheck {
@@ -373,6 +472,13 @@ pub fn check_infeasibility(
                 .map(|v| -v / t.abs())
                 .collect();
             cone_violation = cone_violation.max(-cone_membership(blk.cone, &sk));
+        }
+        for tc in &conic.tail_cones {
+            let sk: Vec<f64> = ax[tc.first_row..tc.first_row + tc.dim]
+                .iter()
+                .map(|v| -v / t.abs())
+                .collect();
+            cone_violation = cone_violation.max(-tail_membership(tc.kind, &sk, false));
         }
         let passed = t > 0.0 && cone_violation <= tol.infeasibility;
         Some(InfeasibilityCheck {
@@ -433,6 +539,18 @@ pub fn check(
                 failures.push(format!(
                     "dual block of {name}: min {:.3e} < -{:.1e}",
                     b.min_value, b.tolerance
+                ));
+            }
+            for b in d.tail_cones.iter().filter(|b| !b.passed) {
+                let name = source
+                    .cones
+                    .get(b.cone)
+                    .map_or("a cone".to_string(), |c| format!("`{}`", c.origin.text));
+                failures.push(format!(
+                    "dual {} cone of {name}: {:.3e} < -{:.1e}",
+                    b.kind.label(),
+                    b.min_value,
+                    b.tolerance
                 ));
             }
             if !d.gap_passed {

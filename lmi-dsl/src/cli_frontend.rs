@@ -212,6 +212,9 @@ pub fn run_check(path: &Path, inputs: &Inputs) -> i32 {
             (K::PsdLe | K::PsdGe, false) => "semidefinite",
             (K::PsdLe | K::PsdGe, true) => "semidefinite, strict (margin eps)",
             (K::ElemLe | K::ElemGe, _) => "elementwise",
+            (K::Atom(crate::ir::OutFn::NormFro), _) => "second-order cone",
+            (K::Atom(crate::ir::OutFn::Log | crate::ir::OutFn::LogDet), _) => "exponential cones",
+            (K::Atom(_), _) => "semidefinite (epigraph)",
         };
         let (line, _) = f.file.line_col(c.span.start);
         let text: String = c.text.split_whitespace().collect::<Vec<_>>().join(" ");

@@ -136,7 +136,7 @@ fn unused_variables(spec: &ast::Spec) -> Vec<Diagnostic> {
             K::Num(_) | K::Identity | K::Literal(_) => {}
             K::Block(rows) => rows.iter().flatten().for_each(|x| names(x, out)),
             K::Call { args, .. } => args.iter().for_each(|x| names(x, out)),
-            K::Neg(a) | K::Transpose(a) => names(a, out),
+            K::Neg(a) | K::Transpose(a) | K::Index { base: a, .. } => names(a, out),
             K::Binary { lhs, rhs, .. } => {
                 names(lhs, out);
                 names(rhs, out);

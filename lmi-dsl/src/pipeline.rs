@@ -232,7 +232,24 @@ pub fn solve_checked(
         .or_else(|| runs.iter().position(|(s, _)| s.status.has_solution()))
         .unwrap_or(0);
     let (result, report) = runs.swap_remove(pick);
-    let verification = crate::verify::verify(source, canonical, &conic, &result, report.certified);
+    let verification = if conic.tail_cones.is_empty() {
+        crate::verify::verify(source, canonical, &conic, &result, report.certified)
+    } else {
+        // The rigorous verification covers semidefinite, nonnegative and
+        // zero cones only.
+        crate::verify::VerifyReport {
+            verified: false,
+            feasibility_verified: false,
+            constraints: Vec::new(),
+            enclosure: None,
+            infeasibility: None,
+            failures: vec![
+                "second-order and exponential cones are not covered by the rigorous verification (the check covers them)".into(),
+            ],
+            seconds: 0.0,
+            data: crate::verify::DATA_NOTE,
+        }
+    };
     timings.verify = verification.seconds;
     Ok(Outcome {
         stats: ConicStats::of(&conic),

@@ -146,6 +146,7 @@ pub fn equilibrate(conic: &ConicProblem) -> (ConicProblem, ConicScaling) {
         debug_assert_eq!(dim, side * (side + 1) / 2);
     }
     let clamp = |v: f64| v.clamp(FACTOR_RANGE.0, FACTOR_RANGE.1);
+    let tail_start = conic.tail_start();
     // (max, min) of |entries| of each row, PSD index and column; the factor
     // is 1 / sqrt(sqrt(max * min)), the geometric-mean scaling, which sees
     // small coefficients as well as large ones.
@@ -167,6 +168,9 @@ pub fn equilibrate(conic: &ConicProblem) -> (ConicProblem, ConicScaling) {
         for r in 0..m {
             if row_r[r].0 == 0.0 {
                 continue;
+            }
+            if r >= tail_start {
+                continue; // a second-order or exponential cone keeps factor 1
             }
             match row_entry[r] {
                 Some((b, i, j)) => {

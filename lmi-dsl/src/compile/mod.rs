@@ -22,6 +22,12 @@
 //! program (20) in full form) is split into one small block per tail index
 //! with extra unknowns after the problem's own ([`arrow`]). Maximisation is
 //! `minimize -c'x`; [`ConicProblem::user_objective`] undoes the sign.
+//!
+//! The second-order and exponential cones of [`crate::ir::ConeConstraint`]
+//! come last, one cone each ([`ConicProblem::tail_cones`]): the slack is the
+//! cone's coordinates, `s = args(x)`, so `A = -coefficients`, `b = constants`.
+//! They are kept out of [`Cone`] and [`Layout::blocks`] (whose consumers
+//! know the semidefinite, nonnegative and zero cones only).
 
 pub mod arrow;
 pub mod svec;
@@ -82,6 +88,17 @@ pub struct RowOrigin {
     pub entry: (usize, usize),
 }
 
+/// A second-order or exponential cone among the last rows of `A`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct TailCone {
+    pub kind: crate::ir::ConeKind,
+    pub first_row: usize,
+    /// Number of rows (3 for an exponential cone).
+    pub dim: usize,
+    /// Index into `Problem::cones`.
+    pub cone: usize,
+}
+
 /// A contiguous range of rows holding one cone.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub struct ConeBlock {
@@ -121,6 +138,9 @@ pub struct ConicProblem {
     /// Whether the problem has an objective (false: pure feasibility).
     pub has_objective: bool,
     pub layout: Layout,
+    /// Second-order and exponential cones, after the rows of `cones` (see
+    /// the module doc); `clarabel_cones` lists them last.
+    pub tail_cones: Vec<TailCone>,
 }
 
 impl ConicProblem {
@@ -142,7 +162,20 @@ impl ConicProblem {
 
     /// Clarabel's cone list.
     pub fn clarabel_cones(&self) -> Vec<SupportedConeT<f64>> {
-        self.cones.iter().map(|c| c.to_clarabel()).collect()
+        let mut out: Vec<SupportedConeT<f64>> =
+            self.cones.iter().map(|c| c.to_clarabel()).collect();
+        for t in &self.tail_cones {
+            out.push(match t.kind {
+                crate::ir::ConeKind::SecondOrder => SupportedConeT::SecondOrderConeT(t.dim),
+                crate::ir::ConeKind::Exp => SupportedConeT::ExponentialConeT(),
+            });
+        }
+        out
+    }
+
+    /// First row of the second-order and exponential cones (`m` without them).
+    pub fn tail_start(&self) -> usize {
+        self.tail_cones.first().map_or(self.m, |t| t.first_row)
     }
 
     /// `A x`.
@@ -424,6 +457,29 @@ pub fn compile(problem: &Problem) -> Result<ConicProblem, CompileError> {
         }
     }
 
+    // The second-order and exponential cones, last: s = args(x).
+    let mut tail_cones = Vec::new();
+    for (k, c) in problem.cones.iter().enumerate() {
+        let first_row = bld.b.len();
+        for (i, e) in c.args.iter().enumerate() {
+            bld.row(
+                e,
+                -1.0,
+                e.constant,
+                RowOrigin {
+                    constraint: problem.constraints.len() + k,
+                    entry: (i, 0),
+                },
+            );
+        }
+        tail_cones.push(TailCone {
+            kind: c.kind,
+            first_row,
+            dim: c.args.len(),
+            cone: k,
+        });
+    }
+
     let n = n + bld.extra_columns.len();
     let mut q = vec![0.0; n];
     let (sign, constant, has_objective) = match &problem.objective {
@@ -476,5 +532,6 @@ pub fn compile(problem: &Problem) -> Result<ConicProblem, CompileError> {
             blocks,
             columns,
         },
+        tail_cones,
     })
 }

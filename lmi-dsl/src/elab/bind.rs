@@ -10,7 +10,10 @@
 use super::dims::{Dim, DimSym, Shape};
 use super::texpr::{TExpr, TKind};
 use super::{Elaborated, TConstraint, TConstraintKind, VarClass};
-use crate::ir::{self, AffineMat, ConstraintKind, LinExpr, Origin, OutputExpr, VarKind};
+use crate::ir::{
+    self, AffineMat, ConeConstraint, ConeKind, ConstraintKind, LinExpr, Origin, OutFn, OutputExpr,
+    VarKind,
+};
 use crate::syntax::ast::Span;
 use faer::Mat;
 use std::collections::BTreeMap;
@@ -500,6 +503,20 @@ impl Binder<'_> {
                     return errs;
                 }
             }
+            if let TConstraintKind::Atom(f) = c.kind {
+                // `normfro(M) <= s`, `logdet(M) >= s`, ...: epigraph form.
+                let r = self
+                    .lower(&c.lhs)
+                    .and_then(|a| Ok((a, self.lower(&c.rhs)?.entry(0, 0))))
+                    .and_then(|(a, s)| {
+                        let o = self.origin(c.span, &c.text);
+                        self.epigraph(f, &a, s, o, c.span)
+                    });
+                if let Err(e) = r {
+                    errs.push(e);
+                }
+                continue;
+            }
             let m = self
                 .lower(&c.lhs)
                 .and_then(|l| Ok((l, self.lower(&c.rhs)?)))
@@ -534,6 +551,7 @@ impl Binder<'_> {
                 TConstraintKind::PsdGe => ConstraintKind::PsdGe,
                 TConstraintKind::ElemLe => ConstraintKind::ElemLe,
                 TConstraintKind::ElemGe => ConstraintKind::ElemGe,
+                TConstraintKind::Atom(_) => unreachable!("handled above"),
             };
             let margin = if c.strict {
                 self.problem.settings.strict_margin
@@ -546,8 +564,27 @@ impl Binder<'_> {
         if let Some(o) = &spec.objective {
             match self.lower(&o.expr) {
                 Ok(a) => {
-                    let e = a.entry(0, 0);
+                    let mut e = a.entry(0, 0);
                     let origin = self.origin(o.span, &o.text);
+                    // Each atom term `coef * f(M)`: a new scalar t with
+                    // f(M) <= t (convex f) or f(M) >= t (concave f).
+                    for term in &o.atoms {
+                        let r = self.lower(&term.arg).and_then(|arg| {
+                            let name =
+                                format!("{}#{}", term.func.name(), self.problem.variables.len());
+                            let id = self.problem.add_variable(
+                                name,
+                                VarKind::Scalar,
+                                self.origin(term.span, &self.spec.file.text[term.span.range()]),
+                            );
+                            let t = LinExpr::unknown(self.problem.variable(id).offset, 1.0);
+                            e.add_scaled(&t, term.coef);
+                            self.epigraph(term.func, &arg, t, origin.clone(), term.span)
+                        });
+                        if let Err(err) = r {
+                            errs.push(err);
+                        }
+                    }
                     self.problem.objective = match o.sense {
                         crate::syntax::ast::Sense::Minimize => ir::Objective::Minimize(e, origin),
                         crate::syntax::ast::Sense::Maximize => ir::Objective::Maximize(e, origin),
@@ -570,6 +607,154 @@ impl Binder<'_> {
             }
         }
         errs
+    }
+
+    /// `f(arg) <= s` for a convex atom (`norm2`, `normfro`), `f(arg) >= s`
+    /// for a concave one (`log`, `logdet`), as cones:
+    /// * `norm2(M) <= s`: `[s I, M; M', s I] >= 0`;
+    /// * `normfro(M) <= s`: the second-order cone `(s, entries of M)`;
+    /// * `log(x) >= s`: the exponential cone `(s, 1, x)`;
+    /// * `logdet(M) >= s` (M symmetric): with `L` lower triangular (the
+    ///   unknowns of a new `sym(n)` variable) and `u` a new `n x 1`,
+    ///   `[M, L; L', diag(diag(L))] >= 0`, `(u_i, 1, L_ii)` exponential cones
+    ///   (`u_i <= log L_ii`) and `sum u_i >= s`. Exact: the block says
+    ///   `M >= L D^-1 L'` with `det(L D^-1 L') = prod L_ii`, and `L = C diag(C)`
+    ///   for the Cholesky factor `C` of M attains `prod L_ii = det M`.
+    fn epigraph(
+        &mut self,
+        f: OutFn,
+        arg: &AffineMat,
+        s: LinExpr,
+        origin: Origin,
+        span: Span,
+    ) -> Result<(), BindError> {
+        let (m, n) = arg.shape();
+        match f {
+            OutFn::Norm2 => {
+                let mut b = AffineMat::zeros(m + n, m + n);
+                for i in 0..m + n {
+                    b.set(i, i, s.clone());
+                }
+                for (&(i, j), e) in arg.iter() {
+                    b.set(i, m + j, e.clone());
+                    b.set(m + j, i, e.clone());
+                }
+                self.problem
+                    .add_constraint(ConstraintKind::PsdGe, b, 0.0, origin);
+            }
+            OutFn::NormFro => {
+                let mut args = vec![s];
+                args.extend(arg.iter().map(|(_, e)| e.clone()));
+                self.problem.cones.push(ConeConstraint {
+                    kind: ConeKind::SecondOrder,
+                    args,
+                    origin,
+                });
+            }
+            OutFn::Log => {
+                if (m, n) != (1, 1) {
+                    return Err(BindError::Eval {
+                        at: self.spec.at(span),
+                        message: format!(
+                            "`log` of a {m}x{n} matrix in a constraint: expected a scalar"
+                        ),
+                    });
+                }
+                self.problem.cones.push(ConeConstraint {
+                    kind: ConeKind::Exp,
+                    args: vec![s, LinExpr::constant(1.0), arg.entry(0, 0)],
+                    origin,
+                });
+            }
+            OutFn::LogDet => {
+                arg.check_symmetric(1e-12).map_err(|e| BindError::Eval {
+                    at: self.spec.at(span),
+                    message: format!("the argument of `logdet`: {e}"),
+                })?;
+                let k = self.problem.variables.len();
+                let lid = self.problem.add_variable(
+                    format!("logdet#{k}.L"),
+                    VarKind::Sym(n),
+                    origin.clone(),
+                );
+                let uid = self.problem.add_variable(
+                    format!("logdet#{k}.u"),
+                    VarKind::Mat(n, 1),
+                    origin.clone(),
+                );
+                let (loff, uoff) = (
+                    self.problem.variable(lid).offset,
+                    self.problem.variable(uid).offset,
+                );
+                let l = |i: usize, j: usize| {
+                    LinExpr::unknown(loff + VarKind::Sym(n).local_index(i, j).unwrap_or(0), 1.0)
+                };
+                let mut b = AffineMat::zeros(2 * n, 2 * n);
+                for (&(i, j), e) in arg.iter() {
+                    b.set(i, j, e.clone());
+                }
+                for j in 0..n {
+                    for i in j..n {
+                        b.set(i, n + j, l(i, j));
+                        b.set(n + j, i, l(i, j));
+                    }
+                    b.set(n + j, n + j, l(j, j));
+                }
+                self.problem
+                    .add_constraint(ConstraintKind::PsdGe, b, 0.0, origin.clone());
+                let mut total = LinExpr::default();
+                for i in 0..n {
+                    self.problem.cones.push(ConeConstraint {
+                        kind: ConeKind::Exp,
+                        args: vec![
+                            LinExpr::unknown(uoff + i, 1.0),
+                            LinExpr::constant(1.0),
+                            l(i, i),
+                        ],
+                        origin: origin.clone(),
+                    });
+                    total.add_term(uoff + i, 1.0);
+                }
+                total.add_scaled(&s, -1.0);
+                self.problem.add_constraint(
+                    ConstraintKind::ElemGe,
+                    AffineMat::scalar(total),
+                    0.0,
+                    origin,
+                );
+            }
+            _ => {
+                return Err(BindError::Eval {
+                    at: self.spec.at(span),
+                    message: format!("`{}` has no epigraph form", f.name()),
+                })
+            }
+        }
+        Ok(())
+    }
+
+    /// Rows `lo:hi` (1-based, inclusive; `None`: all) of `n`, as a 0-based
+    /// half-open range; out of range is an error at `span`.
+    fn index_range(
+        &self,
+        r: &Option<(Dim, Dim)>,
+        n: usize,
+        what: &str,
+        span: Span,
+    ) -> Result<(usize, usize), BindError> {
+        let Some((lo, hi)) = r else {
+            return Ok((0, n));
+        };
+        let (lo, hi) = (self.eval_dim(lo, span)?, self.eval_dim(hi, span)?);
+        if lo < 1 || hi < lo || hi > n {
+            return Err(BindError::Eval {
+                at: self.spec.at(span),
+                message: format!(
+                    "index out of range: {what}s {lo}:{hi} of a matrix with {n} {what}s (indices are 1-based, ranges include both ends)"
+                ),
+            });
+        }
+        Ok((lo - 1, hi))
     }
 
     /// An upper bound on the structurally nonzero entries of `t` once
@@ -604,6 +789,11 @@ impl Binder<'_> {
             }
             TKind::Trace(_) => 1,
             TKind::Inv(_) | TKind::Broadcast(_) => full,
+            TKind::Index { .. } | TKind::DiagOf(_) | TKind::Kron(..) | TKind::Func(..) => full,
+            TKind::DiagMat(a) => self.nonzero_bound(a),
+            TKind::Blkdiag(parts) => parts
+                .iter()
+                .fold(0usize, |acc, x| acc.saturating_add(self.nonzero_bound(x))),
             TKind::Block(rows) => rows
                 .iter()
                 .flatten()
@@ -702,6 +892,98 @@ impl Binder<'_> {
                 }
                 AffineMat::block(&blocks).map_err(|e| self.eval_err(t, e))?
             }
+            TKind::Index { arg, rows, cols } => {
+                let a = self.lower(arg)?;
+                let r = self.index_range(rows, a.rows(), "row", t.span)?;
+                let c = self.index_range(cols, a.cols(), "column", t.span)?;
+                let mut m = AffineMat::zeros(r.1 - r.0, c.1 - c.0);
+                for (&(i, j), e) in a.iter() {
+                    if (r.0..r.1).contains(&i) && (c.0..c.1).contains(&j) {
+                        m.set(i - r.0, j - c.0, e.clone());
+                    }
+                }
+                m
+            }
+            TKind::DiagOf(a) => {
+                let a = self.lower(a)?;
+                if !a.is_square() {
+                    return Err(self.eval_err(
+                        t,
+                        format!(
+                            "`diag` of a {}x{} matrix: expected a square matrix or a vector",
+                            a.rows(),
+                            a.cols()
+                        ),
+                    ));
+                }
+                let mut m = AffineMat::zeros(a.rows(), 1);
+                for i in 0..a.rows() {
+                    m.set(i, 0, a.entry(i, i));
+                }
+                m
+            }
+            TKind::DiagMat(a) => {
+                let a = self.lower(a)?;
+                let n = a.rows().max(a.cols());
+                let mut m = AffineMat::zeros(n, n);
+                for (&(i, j), e) in a.iter() {
+                    let k = i.max(j);
+                    m.set(k, k, e.clone());
+                }
+                m
+            }
+            TKind::Blkdiag(parts) => {
+                let parts = parts
+                    .iter()
+                    .map(|p| self.lower(p))
+                    .collect::<Result<Vec<_>, _>>()?;
+                let (r, c) = parts
+                    .iter()
+                    .fold((0, 0), |(r, c), p| (r + p.rows(), c + p.cols()));
+                let mut m = AffineMat::zeros(r, c);
+                let (mut r0, mut c0) = (0, 0);
+                for p in &parts {
+                    for (&(i, j), e) in p.iter() {
+                        m.set(r0 + i, c0 + j, e.clone());
+                    }
+                    r0 += p.rows();
+                    c0 += p.cols();
+                }
+                m
+            }
+            TKind::Kron(a, b) => {
+                let (a, b) = (self.lower(a)?, self.lower(b)?);
+                if !a.is_constant() && !b.is_constant() {
+                    return Err(self.eval_err(
+                        t,
+                        "`kron` of two expressions with decision variables is not affine",
+                    ));
+                }
+                let (rb, cb) = b.shape();
+                let mut m = AffineMat::zeros(a.rows() * rb, a.cols() * cb);
+                for (&(i, j), ea) in a.iter() {
+                    for (&(k, l), eb) in b.iter() {
+                        let e = if ea.is_constant() {
+                            eb.scaled(ea.constant)
+                        } else {
+                            ea.scaled(eb.constant)
+                        };
+                        if !e.is_zero() {
+                            m.set(i * rb + k, j * cb + l, e);
+                        }
+                    }
+                }
+                m
+            }
+            TKind::Func(f, a) => {
+                let a = self.lower(a)?;
+                let Some(c) = a.as_constant() else {
+                    return Err(
+                        self.eval_err(t, format!("`{}` of a decision variable here", f.name()))
+                    );
+                };
+                AffineMat::from_constant(&f.apply(&c).map_err(|e| self.eval_err(t, e))?)
+            }
             TKind::Broadcast(a) => {
                 let e = self.lower(a)?.entry(0, 0);
                 let (r, c) = self.eval_shape(&t.shape, t.span)?;
@@ -743,6 +1025,24 @@ impl Binder<'_> {
             TKind::Transpose(x) => OutputExpr::Transpose(b(x)?),
             TKind::He(x) => OutputExpr::He(b(x)?),
             TKind::Inv(x) => OutputExpr::Inv(b(x)?),
+            TKind::Func(f, x) => OutputExpr::Func(*f, b(x)?),
+            TKind::DiagOf(x) => OutputExpr::DiagOf(b(x)?),
+            TKind::DiagMat(x) => OutputExpr::DiagMat(b(x)?),
+            TKind::Kron(x, y) => OutputExpr::Kron(b(x)?, b(y)?),
+            TKind::Blkdiag(parts) => OutputExpr::Blkdiag(
+                parts
+                    .iter()
+                    .map(|p| self.lower_output(p))
+                    .collect::<Result<Vec<_>, _>>()?,
+            ),
+            TKind::Index { arg, rows, cols } => {
+                let (r, c) = self.eval_shape(&arg.shape, arg.span)?;
+                OutputExpr::Slice {
+                    arg: b(arg)?,
+                    rows: self.index_range(rows, r, "row", t.span)?,
+                    cols: self.index_range(cols, c, "column", t.span)?,
+                }
+            }
             _ => return Err(self.eval_err(t, "this output expression is not supported")),
         })
     }

@@ -95,6 +95,92 @@ pub enum TConstraintKind {
     PsdGe,
     ElemLe,
     ElemGe,
+    /// `f(lhs) <= rhs` for a convex atom (`norm2`, `normfro`), `f(lhs) >=
+    /// rhs` for a concave one (`log`, `logdet`); `rhs` is a scalar.
+    Atom(ir::OutFn),
+}
+
+/// A term `coef * f(arg)` of an objective (`f` an epigraph atom).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TAtomTerm {
+    pub func: ir::OutFn,
+    pub coef: f64,
+    pub arg: TExpr,
+    pub span: Span,
+}
+
+/// The atoms with an epigraph form in constraints and objectives (besides
+/// `lambda_max` / `lambda_min`, rewritten by the atoms pass).
+fn epigraph_atom(e: &ast::Expr) -> Option<(ir::OutFn, &ast::Expr)> {
+    use ir::OutFn;
+    match &e.kind {
+        ast::ExprKind::Call { func, args } if args.len() == 1 => match OutFn::of_name(&func.name) {
+            Some(f @ (OutFn::LogDet | OutFn::Log | OutFn::Norm2 | OutFn::NormFro)) => {
+                Some((f, &args[0]))
+            }
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
+/// Convex (`norm2`, `normfro`) or concave (`log`, `logdet`).
+fn atom_is_convex(f: ir::OutFn) -> bool {
+    matches!(f, ir::OutFn::Norm2 | ir::OutFn::NormFro)
+}
+
+/// `coef * f(arg)`, `f(arg) * coef`, `f(arg) / coef`, `f(arg)` with a
+/// numeric coefficient.
+fn atom_term(e: &ast::Expr) -> Option<(f64, ir::OutFn, &ast::Expr)> {
+    use ast::{BinOp, ExprKind};
+    if let Some((f, a)) = epigraph_atom(e) {
+        return Some((1.0, f, a));
+    }
+    match &e.kind {
+        ExprKind::Binary {
+            op: BinOp::Mul,
+            lhs,
+            rhs,
+        } => match (&lhs.kind, &rhs.kind) {
+            (ExprKind::Num(k), _) => epigraph_atom(rhs).map(|(f, a)| (*k, f, a)),
+            (_, ExprKind::Num(k)) => epigraph_atom(lhs).map(|(f, a)| (*k, f, a)),
+            _ => None,
+        },
+        ExprKind::Binary {
+            op: BinOp::Div,
+            lhs,
+            rhs,
+        } => match &rhs.kind {
+            ExprKind::Num(k) if *k != 0.0 => epigraph_atom(lhs).map(|(f, a)| (1.0 / k, f, a)),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
+/// The signed terms of a sum (`true`: subtracted).
+fn signed_terms<'e>(e: &'e ast::Expr, minus: bool, out: &mut Vec<(bool, &'e ast::Expr)>) {
+    use ast::{BinOp, ExprKind};
+    match &e.kind {
+        ExprKind::Binary {
+            op: BinOp::Add,
+            lhs,
+            rhs,
+        } => {
+            signed_terms(lhs, minus, out);
+            signed_terms(rhs, minus, out);
+        }
+        ExprKind::Binary {
+            op: BinOp::Sub,
+            lhs,
+            rhs,
+        } => {
+            signed_terms(lhs, minus, out);
+            signed_terms(rhs, !minus, out);
+        }
+        ExprKind::Neg(a) => signed_terms(a, !minus, out),
+        _ => out.push((minus, e)),
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -112,7 +198,10 @@ pub struct TConstraint {
 #[derive(Clone, Debug, PartialEq)]
 pub struct TObjective {
     pub sense: ast::Sense,
+    /// The affine part.
     pub expr: TExpr,
+    /// Terms `coef * f(M)` of epigraph atoms (`maximize logdet(X)`).
+    pub atoms: Vec<TAtomTerm>,
     pub span: Span,
     pub text: String,
 }
@@ -718,8 +807,110 @@ impl Elaborator<'_> {
             self.bisection(o, b);
             return;
         }
+        let mut terms = Vec::new();
+        signed_terms(&o.expr, false, &mut terms);
+        let mut atoms = Vec::new();
+        let mut rest: Option<ast::Expr> = None;
+        let mut failed = false;
+        for (minus, e) in terms {
+            let Some((k, f, arg)) = atom_term(e) else {
+                let e = e.clone();
+                rest = Some(match rest {
+                    None if minus => {
+                        ast::Expr::new(ast::ExprKind::Neg(Box::new(e.clone())), e.span)
+                    }
+                    None => e,
+                    Some(r) => {
+                        let span = r.span.to(e.span);
+                        ast::Expr::new(
+                            ast::ExprKind::Binary {
+                                op: if minus {
+                                    ast::BinOp::Sub
+                                } else {
+                                    ast::BinOp::Add
+                                },
+                                lhs: Box::new(r),
+                                rhs: Box::new(e),
+                            },
+                            span,
+                        )
+                    }
+                });
+                continue;
+            };
+            let coef = if minus { -k } else { k };
+            if coef == 0.0 {
+                continue;
+            }
+            let convex = atom_is_convex(f);
+            let ok = match o.sense {
+                ast::Sense::Minimize => convex == (coef > 0.0),
+                ast::Sense::Maximize => convex != (coef > 0.0),
+            };
+            if !ok {
+                let (kind, good) = if convex {
+                    (
+                        "convex",
+                        format!("`minimize {0}(M)` (or `maximize -{0}(M)`)", f.name()),
+                    )
+                } else {
+                    (
+                        "concave",
+                        format!("`maximize {0}(M)` (or `minimize -{0}(M)`)", f.name()),
+                    )
+                };
+                let sense = match o.sense {
+                    ast::Sense::Minimize => "minimize",
+                    ast::Sense::Maximize => "maximize",
+                };
+                self.diags.push(
+                    Diagnostic::new(
+                        format!("`{sense}` of this `{}` term is not a convex program", f.name()),
+                        e.span,
+                        format!("`{}` is {kind}", f.name()),
+                    )
+                    .with_note(format!("supported: {good}, a positive multiple, plus affine terms"))
+                    .with_note(if convex {
+                        "maximizing a convex function (or minimizing a concave one) is not a convex problem".to_string()
+                    } else {
+                        "minimizing a concave function (or maximizing a convex one) is not a convex problem".to_string()
+                    }),
+                );
+                failed = true;
+                continue;
+            }
+            let mut ctx = Ctx::default();
+            let Some(mut a) = self.expr(&mut ctx, arg, Mode::Affine) else {
+                failed = true;
+                continue;
+            };
+            self.atom_argument(&mut ctx, f, &a);
+            if !self.finish(&mut ctx, &mut a) || !self.atom_symmetric(f, &a) {
+                failed = true;
+                continue;
+            }
+            atoms.push(TAtomTerm {
+                func: f,
+                coef,
+                arg: a,
+                span: e.span,
+            });
+        }
+        if failed {
+            return;
+        }
         let mut ctx = Ctx::default();
-        let Some(mut t) = self.expr(&mut ctx, &o.expr, Mode::Affine) else {
+        let t = match &rest {
+            Some(r) => self.expr(&mut ctx, r, Mode::Affine),
+            None => Some(TExpr {
+                kind: TKind::Num(0.0),
+                shape: Shape::scalar(),
+                span: o.expr.span,
+                has_var: false,
+                affine: true,
+            }),
+        };
+        let Some(mut t) = t else {
             return;
         };
         self.scalar(&mut ctx, &t, "an objective");
@@ -727,6 +918,7 @@ impl Elaborator<'_> {
             self.out.objective = Some(TObjective {
                 sense: o.sense,
                 expr: t,
+                atoms,
                 span: o.span,
                 text: self.text(o.span),
             });
@@ -786,6 +978,123 @@ impl Elaborator<'_> {
         });
     }
 
+    /// The shape rules of an atom's argument: `logdet` square, `log` 1 x 1.
+    fn atom_argument(&mut self, ctx: &mut Ctx, f: ir::OutFn, a: &TExpr) {
+        match f {
+            ir::OutFn::LogDet => self.square(ctx, a, "`logdet`"),
+            ir::OutFn::Log => self.scalar(ctx, a, "the argument of `log`"),
+            _ => {}
+        }
+    }
+
+    /// `logdet(M)` needs a provably symmetric M (reported here otherwise).
+    fn atom_symmetric(&mut self, f: ir::OutFn, a: &TExpr) -> bool {
+        if f != ir::OutFn::LogDet {
+            return true;
+        }
+        let data_names: Vec<String> = self.out.data.iter().map(|d| d.name.clone()).collect();
+        let params: Vec<String> = self.out.params.iter().map(|p| p.name.clone()).collect();
+        let vars: Vec<String> = self.out.vars.iter().map(|v| v.name.clone()).collect();
+        let var_symmetric: Vec<bool> = self
+            .out
+            .vars
+            .iter()
+            .map(|v| !matches!(v.class, VarClass::Mat(..)))
+            .collect();
+        // Data are taken as possibly asymmetric: bind checks the matrix itself.
+        let names = symmetry::Names {
+            data: &data_names,
+            params: &params,
+            vars: &vars,
+            var_symmetric: &var_symmetric,
+            uncertain: &[],
+        };
+        let square_data: BTreeSet<usize> = self
+            .out
+            .data
+            .iter()
+            .enumerate()
+            .filter(|(_, d)| d.shape.as_ref().is_some_and(|s| s.rows == s.cols))
+            .map(|(i, _)| i)
+            .collect();
+        if symmetry::prove(a, &names, &square_data).is_ok() {
+            return true;
+        }
+        self.diags.push(
+            Diagnostic::new(
+                "cannot prove that the argument of `logdet` is symmetric",
+                a.span,
+                "`logdet` needs a symmetric matrix",
+            )
+            .with_note("symmetric matrices are never symmetrised silently; write He(M) for M + M'"),
+        );
+        false
+    }
+
+    /// `normfro(M) <= s`, `norm2(M) <= s`, `log(x) >= s`, `logdet(M) >= s`
+    /// (either side): false when the relation holds no such atom.
+    fn atom_constraint(&mut self, c: &ast::Constraint) -> bool {
+        let r = &c.relation;
+        let flip = |op: RelOp| match op {
+            RelOp::Le => RelOp::Ge,
+            RelOp::Ge => RelOp::Le,
+            RelOp::Lt => RelOp::Gt,
+            RelOp::Gt => RelOp::Lt,
+            RelOp::ElemLe => RelOp::ElemGe,
+            RelOp::ElemGe => RelOp::ElemLe,
+            o => o,
+        };
+        let (f, arg, other, op) = match (epigraph_atom(&r.lhs), epigraph_atom(&r.rhs)) {
+            (Some((f, a)), _) => (f, a, &r.rhs, r.op),
+            (None, Some((f, a))) => (f, a, &r.lhs, flip(r.op)),
+            _ => return false,
+        };
+        let convex = atom_is_convex(f);
+        let ok = match op {
+            RelOp::Le | RelOp::ElemLe => convex,
+            RelOp::Ge | RelOp::ElemGe => !convex,
+            _ => false,
+        };
+        if !ok {
+            let good = if convex {
+                format!("`{}(M) <= s` (convex: bounded above)", f.name())
+            } else {
+                format!("`{}(M) >= s` (concave: bounded below)", f.name())
+            };
+            self.diags.push(
+                Diagnostic::new(
+                    format!("`{}` on this side of `{}` is not a convex constraint", f.name(), r.op.as_str()),
+                    r.span,
+                    format!("`{}` is {}", f.name(), if convex { "convex" } else { "concave" }),
+                )
+                .with_note(format!("supported: {good}, s an affine scalar; `==`, `<` and `>` are not supported with atoms")),
+            );
+            return true;
+        }
+        let mut ctx = Ctx::default();
+        let a = self.expr(&mut ctx, arg, Mode::Affine);
+        let s = self.expr(&mut ctx, other, Mode::Affine);
+        let (Some(mut a), Some(mut s)) = (a, s) else {
+            return true;
+        };
+        self.scalar(&mut ctx, &s, &format!("the bound of `{}`", f.name()));
+        self.atom_argument(&mut ctx, f, &a);
+        let ok = self.finish(&mut ctx, &mut a) && self.finish(&mut ctx, &mut s);
+        if !ok || !self.atom_symmetric(f, &a) {
+            return true;
+        }
+        self.out.constraints.push(TConstraint {
+            label: c.label.as_ref().map(|l| l.name.clone()),
+            kind: TConstraintKind::Atom(f),
+            strict: false,
+            lhs: a,
+            rhs: s,
+            span: c.span,
+            text: self.text(c.span),
+        });
+        true
+    }
+
     fn constraint(&mut self, c: &ast::Constraint) {
         if let Some(first) = c.for_all.first() {
             let last = c.for_all.last().map_or(first.span, |l| l.span);
@@ -793,6 +1102,9 @@ impl Elaborator<'_> {
                 Diagnostic::new("`for all` is not supported yet", first.span.to(last), "not supported yet: needs the robust passes")
                     .with_note("the robust passes (Young / Petersen elimination of `for all`) are not implemented yet"),
             );
+            return;
+        }
+        if self.atom_constraint(c) {
             return;
         }
         let r = &c.relation;

@@ -144,7 +144,45 @@ fn edit_distance(a: &str, b: &str) -> usize {
     prev[b.len()]
 }
 
-pub(super) const FUNCTIONS: &[&str] = &["He", "trace", "eye", "zeros", "inv"];
+pub(super) const FUNCTIONS: &[&str] = &[
+    "He",
+    "trace",
+    "eye",
+    "zeros",
+    "inv",
+    "diag",
+    "blkdiag",
+    "kron",
+    "logdet",
+    "log",
+    "norm2",
+    "normfro",
+    "lambda_max",
+    "lambda_min",
+    "sqrt",
+    "abs",
+    "eig",
+];
+
+/// Where a function of [`crate::ir::OutFn`] may take decision variables.
+fn atom_places(f: crate::ir::OutFn) -> &'static str {
+    use crate::ir::OutFn;
+    match f {
+        OutFn::LogDet => {
+            "`maximize logdet(M)` (a positive multiple, plus affine terms) or `logdet(M) >= s`"
+        }
+        OutFn::Log => "`maximize log(x)` (a positive multiple, plus affine terms) or `log(x) >= s`",
+        OutFn::Norm2 => {
+            "`minimize norm2(M)` (a positive multiple, plus affine terms) or `norm2(M) <= s`"
+        }
+        OutFn::NormFro => {
+            "`minimize normfro(M)` (a positive multiple, plus affine terms) or `normfro(M) <= s`"
+        }
+        OutFn::LambdaMax => "`minimize lambda_max(M)` or `lambda_max(M) <= s`",
+        OutFn::LambdaMin => "`maximize lambda_min(M)` or `lambda_min(M) >= s`",
+        OutFn::Sqrt | OutFn::Abs | OutFn::Eig => "`output` expressions (or of constants)",
+    }
+}
 
 impl Elaborator<'_> {
     /// Elaborates `e` in `ctx`; `None` after reporting an error.
@@ -221,6 +259,28 @@ impl Elaborator<'_> {
                 self.binary(ctx, *op, a, b, span, mode)
             }
             ExprKind::Block(rows) => self.block(ctx, rows, span, mode),
+            ExprKind::Index { base, rows, cols } => {
+                let a = self.expr(ctx, base, mode)?;
+                let sh = ctx.resolve_shape(&a.shape);
+                let r = self.index_range(rows, &sh.rows, "row", span);
+                let c = self.index_range(cols, &sh.cols, "column", span);
+                let (r, c) = (r?, c?);
+                let len = |x: &Option<(Dim, Dim)>, all: &Dim| match x {
+                    Some((lo, hi)) => hi.sub(lo).add(&Dim::lit(1)),
+                    None => all.clone(),
+                };
+                Some(TExpr {
+                    shape: Shape::new(len(&r, &a.shape.rows), len(&c, &a.shape.cols)),
+                    has_var: a.has_var,
+                    affine: a.affine,
+                    kind: TKind::Index {
+                        arg: Box::new(a),
+                        rows: r,
+                        cols: c,
+                    },
+                    span,
+                })
+            }
             ExprKind::Call { func, args } => {
                 self.call(ctx, &func.name, func.span, args, span, mode)
             }
@@ -613,6 +673,53 @@ impl Elaborator<'_> {
         })
     }
 
+    /// One side of an index, 1-based inclusive; bounds known now are
+    /// checked now (the others at bind time).
+    fn index_range(
+        &mut self,
+        r: &crate::syntax::ast::IndexRange,
+        size: &Dim,
+        what: &str,
+        at: Span,
+    ) -> Option<Option<(Dim, Dim)>> {
+        use crate::syntax::ast::IndexRange;
+        let (lo, hi, span) = match r {
+            IndexRange::All => return Some(None),
+            IndexRange::One(d) => {
+                let v = self.dim(d)?;
+                (v.clone(), v, d.span)
+            }
+            IndexRange::Span(a, b) => {
+                let lo = self.dim(a);
+                let hi = self.dim(b);
+                (lo?, hi?, a.span.to(b.span))
+            }
+        };
+        let text = |d: &Dim| d.display(&self.free_names()).to_string();
+        let bad = match (lo.as_const(), hi.as_const(), size.as_const()) {
+            (Some(l), _, _) if l < 1 => Some(format!("{what} {l}: indices start at 1")),
+            (Some(l), Some(h), _) if h < l => Some(format!(
+                "{what}s {l}:{h}: an empty range (the end is below the start)"
+            )),
+            (_, Some(h), Some(n)) if !size.has_holes() && h > n => {
+                Some(format!("{what} {h} of a matrix with {n} {what}s"))
+            }
+            _ => None,
+        };
+        if let Some(msg) = bad {
+            self.diags.push(
+                Diagnostic::new("index out of range", span, msg)
+                    .with_label(at, "in this index")
+                    .with_note(format!(
+                        "indices are 1-based and ranges `lo:hi` include both ends; the matrix has {} {what}s",
+                        text(size)
+                    )),
+            );
+            return None;
+        }
+        Some(Some((lo, hi)))
+    }
+
     /// A dimension written as an expression (`eye(n + 1)`).
     fn dim_of_expr(&mut self, e: &Expr) -> Option<Dim> {
         match &e.kind {
@@ -673,9 +780,14 @@ impl Elaborator<'_> {
         span: Span,
         mode: Mode,
     ) -> Option<TExpr> {
+        if func == "blkdiag" {
+            return self.blkdiag(ctx, args, span, mode);
+        }
         let arity: &[usize] = match func {
-            "He" | "trace" | "inv" | "eye" => &[1],
+            "He" | "trace" | "inv" | "eye" | "diag" => &[1],
             "zeros" => &[1, 2],
+            "kron" => &[2],
+            f if crate::ir::OutFn::of_name(f).is_some() => &[1],
             _ => {
                 let mut d = Diagnostic::new(
                     format!("unknown function `{func}`"),
@@ -714,6 +826,14 @@ impl Elaborator<'_> {
                 .with_note(format!("found: {}", args.len())),
             );
             return None;
+        }
+        if let Some(f) = crate::ir::OutFn::of_name(func) {
+            return self.func(ctx, f, &args[0], span, mode);
+        }
+        match func {
+            "diag" => return self.diag(ctx, &args[0], span, mode),
+            "kron" => return self.kron(ctx, &args[0], &args[1], span, mode),
+            _ => {}
         }
         match func {
             "eye" => {
@@ -794,6 +914,165 @@ impl Elaborator<'_> {
                 }
             }
         }
+    }
+
+    /// `sqrt`, `abs`, `eig`, `logdet`, ...: of constants anywhere, of decision
+    /// variables in outputs (in constraints and objectives the epigraph
+    /// forms are recognised before, at the relation).
+    fn func(
+        &mut self,
+        ctx: &mut Ctx,
+        f: crate::ir::OutFn,
+        arg: &Expr,
+        span: Span,
+        mode: Mode,
+    ) -> Option<TExpr> {
+        let a = self.expr(ctx, arg, mode)?;
+        if a.has_var && mode != Mode::Output {
+            self.diags.push(
+                Diagnostic::new(
+                    format!("`{}` of decision variables in a place its epigraph form does not cover", f.name()),
+                    span,
+                    "not supported here",
+                )
+                .with_note(format!("supported: {}", atom_places(f)))
+                .with_note("the atom must be the whole objective term or a whole side of the constraint, in the convex direction"),
+            );
+            return None;
+        }
+        if f.needs_square() {
+            self.square(ctx, &a, &format!("`{}`", f.name()));
+        }
+        let shape = if f.elementwise() {
+            a.shape.clone()
+        } else if f == crate::ir::OutFn::Eig {
+            Shape::new(a.shape.rows.clone(), Dim::lit(1))
+        } else {
+            Shape::scalar()
+        };
+        Some(TExpr {
+            shape,
+            has_var: a.has_var,
+            affine: !a.has_var,
+            kind: TKind::Func(f, Box::new(a)),
+            span,
+        })
+    }
+
+    /// `diag(M)`: the diagonal of a square matrix as a column; `diag(v)` of
+    /// a vector (`n x 1` or `1 x n`): the diagonal matrix.
+    fn diag(&mut self, ctx: &mut Ctx, arg: &Expr, span: Span, mode: Mode) -> Option<TExpr> {
+        let a = self.expr(ctx, arg, mode)?;
+        let sh = ctx.resolve_shape(&a.shape);
+        let (has_var, affine) = (a.has_var, a.affine);
+        if sh.cols.is_one() || sh.rows.is_one() {
+            let n = if sh.cols.is_one() {
+                a.shape.rows.clone()
+            } else {
+                a.shape.cols.clone()
+            };
+            return Some(TExpr {
+                shape: Shape::new(n.clone(), n),
+                kind: TKind::DiagMat(Box::new(a)),
+                span,
+                has_var,
+                affine,
+            });
+        }
+        if sh.has_holes() {
+            self.diags.push(
+                Diagnostic::new(
+                    "cannot tell whether `diag` extracts a diagonal or builds a diagonal matrix",
+                    span,
+                    "argument of unknown shape",
+                )
+                .with_note("`diag(M)` of a square M is its diagonal (a column); `diag(v)` of a vector is a diagonal matrix"),
+            );
+            return None;
+        }
+        self.square(ctx, &a, "`diag` of a matrix (its diagonal)");
+        Some(TExpr {
+            shape: Shape::new(a.shape.rows.clone(), Dim::lit(1)),
+            kind: TKind::DiagOf(Box::new(a)),
+            span,
+            has_var,
+            affine,
+        })
+    }
+
+    /// `kron(A, B)`: affine only with one side free of decision variables.
+    fn kron(&mut self, ctx: &mut Ctx, x: &Expr, y: &Expr, span: Span, mode: Mode) -> Option<TExpr> {
+        let a = self.expr(ctx, x, mode);
+        let b = self.expr(ctx, y, mode);
+        let (a, b) = (a?, b?);
+        if a.has_var && b.has_var && mode != Mode::Output {
+            self.diags.push(
+                Diagnostic::new(
+                    "`kron` of two expressions with decision variables is not affine",
+                    span,
+                    "both factors depend on decision variables",
+                )
+                .with_note("expected: one factor of `kron(A, B)` free of decision variables (data, numbers, params)"),
+            );
+            return None;
+        }
+        let (sa, sb) = (ctx.resolve_shape(&a.shape), ctx.resolve_shape(&b.shape));
+        if sa.has_holes() || sb.has_holes() {
+            self.diags.push(
+                Diagnostic::new("`kron` of a factor of unknown size", span, "size unknown")
+                    .with_note("`I` and `0` take their size from context, which `kron` does not give: write `eye(n)` or `zeros(m, n)`"),
+            );
+            return None;
+        }
+        let (Some(rows), Some(cols)) = (sa.rows.mul(&sb.rows), sa.cols.mul(&sb.cols)) else {
+            self.diags.push(Diagnostic::new(
+                "`kron` of two factors whose sizes are both free dims",
+                span,
+                "not an affine size",
+            ));
+            return None;
+        };
+        Some(TExpr {
+            shape: Shape::new(rows, cols),
+            has_var: a.has_var || b.has_var,
+            affine: a.affine && b.affine && !(a.has_var && b.has_var),
+            kind: TKind::Kron(Box::new(a), Box::new(b)),
+            span,
+        })
+    }
+
+    /// `blkdiag(A, B, ...)`.
+    fn blkdiag(&mut self, ctx: &mut Ctx, args: &[Expr], span: Span, mode: Mode) -> Option<TExpr> {
+        if args.is_empty() {
+            self.diags.push(
+                Diagnostic::new("`blkdiag` takes at least one argument", span, "no argument")
+                    .with_note("expected: blkdiag(A, B, ...)"),
+            );
+            return None;
+        }
+        let parts: Vec<Option<TExpr>> = args.iter().map(|a| self.expr(ctx, a, mode)).collect();
+        let parts: Vec<TExpr> = parts.into_iter().collect::<Option<_>>()?;
+        let mut rows = Dim::lit(0);
+        let mut cols = Dim::lit(0);
+        for p in &parts {
+            let s = ctx.resolve_shape(&p.shape);
+            if s.has_holes() {
+                self.diags.push(
+                    Diagnostic::new("a block of `blkdiag` of unknown size", p.span, "size unknown")
+                        .with_note("`I` and `0` take their size from context, which `blkdiag` does not give: write `eye(n)` or `zeros(m, n)`"),
+                );
+                return None;
+            }
+            rows = rows.add(&s.rows);
+            cols = cols.add(&s.cols);
+        }
+        Some(TExpr {
+            shape: Shape::new(rows, cols),
+            has_var: parts.iter().any(|p| p.has_var),
+            affine: parts.iter().all(|p| p.affine),
+            kind: TKind::Blkdiag(parts),
+            span,
+        })
     }
 
     /// Ends a context: reports contradictions and sizes left unknown, and

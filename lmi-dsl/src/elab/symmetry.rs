@@ -227,6 +227,15 @@ fn leaf(name: &str, symmetric: bool) -> Nf {
     })
 }
 
+/// One matrix factor with its key and its transpose's key.
+fn factor(key: String, tkey: String) -> Nf {
+    Nf::single(Term {
+        coef: 1.0,
+        scalars: vec![],
+        factors: vec![Factor { key, tkey }],
+    })
+}
+
 fn scalar_leaf(name: String) -> Nf {
     Nf::single(Term {
         coef: 1.0,
@@ -361,6 +370,59 @@ fn nf(t: &TExpr, names: &Names, sym_data: &BTreeSet<usize>) -> Nf {
         TKind::Broadcast(a) => {
             let k = nf(a, names, sym_data).key();
             leaf(&format!("broadcast{k}"), true)
+        }
+        // (M[r, c])' = M'[c, r]; a symmetric M indexed by equal ranges is symmetric.
+        TKind::Index { arg, rows, cols } => {
+            let x = nf(arg, names, sym_data);
+            let r = |d: &Option<(super::Dim, super::Dim)>| match d {
+                None => ":".to_string(),
+                Some((a, b)) => format!("{a:?}:{b:?}"),
+            };
+            let (rs, cs) = (r(rows), r(cols));
+            factor(
+                format!("{}[{rs},{cs}]", x.key()),
+                format!("{}[{cs},{rs}]", x.transpose().key()),
+            )
+        }
+        TKind::DiagOf(a) => {
+            let x = nf(a, names, sym_data);
+            let k = x.key().min(x.transpose().key());
+            factor(format!("diag({k})"), format!("diag({k})'"))
+        }
+        TKind::DiagMat(a) => {
+            let x = nf(a, names, sym_data);
+            let k = x.key().min(x.transpose().key());
+            leaf(&format!("diagm({k})"), true)
+        }
+        TKind::Blkdiag(parts) => {
+            let xs: Vec<Nf> = parts.iter().map(|p| nf(p, names, sym_data)).collect();
+            let k: Vec<String> = xs.iter().map(Nf::key).collect();
+            let tk: Vec<String> = xs.iter().map(|x| x.transpose().key()).collect();
+            factor(
+                format!("blkdiag({})", k.join(",")),
+                format!("blkdiag({})", tk.join(",")),
+            )
+        }
+        // (A (x) B)' = A' (x) B'
+        TKind::Kron(a, b) => {
+            let (x, y) = (nf(a, names, sym_data), nf(b, names, sym_data));
+            factor(
+                format!("kron({},{})", x.key(), y.key()),
+                format!("kron({},{})", x.transpose().key(), y.transpose().key()),
+            )
+        }
+        TKind::Func(f, a) => {
+            let x = nf(a, names, sym_data);
+            let (k, tk) = (x.key(), x.transpose().key());
+            match f {
+                crate::ir::OutFn::Sqrt | crate::ir::OutFn::Abs | crate::ir::OutFn::Log => {
+                    factor(format!("{}({k})", f.name()), format!("{}({tk})", f.name()))
+                }
+                _ => {
+                    let k = k.min(tk);
+                    factor(format!("{}({k})", f.name()), format!("{}({k})'", f.name()))
+                }
+            }
         }
     };
     if t.shape.is_scalar() {

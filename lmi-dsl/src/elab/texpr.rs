@@ -55,6 +55,23 @@ pub enum TKind {
     /// A `1 x 1` expression repeated over the node's shape (elementwise
     /// constraints against a scalar).
     Broadcast(Box<TExpr>),
+    /// `M[r0:r1, c0:c1]`: 1-based inclusive bounds (`None`: `:`, all),
+    /// checked against M's size once the sizes are known.
+    Index {
+        arg: Box<TExpr>,
+        rows: Option<(Dim, Dim)>,
+        cols: Option<(Dim, Dim)>,
+    },
+    /// `diag(M)` of a square M: its diagonal, a column.
+    DiagOf(Box<TExpr>),
+    /// `diag(v)` of a vector: a diagonal matrix.
+    DiagMat(Box<TExpr>),
+    /// `blkdiag(A, B, ...)`.
+    Blkdiag(Vec<TExpr>),
+    /// `kron(A, B)`, one side free of decision variables.
+    Kron(Box<TExpr>, Box<TExpr>),
+    /// `sqrt`, `abs`, `eig`, `logdet`, ... of a constant or in an output.
+    Func(crate::ir::OutFn, Box<TExpr>),
 }
 
 impl TExpr {
@@ -66,15 +83,21 @@ impl TExpr {
             | TKind::Sub(a, b)
             | TKind::Scale(a, b)
             | TKind::MatMul(a, b)
+            | TKind::Kron(a, b)
             | TKind::Div(a, b) => {
                 a.map_shapes(f);
                 b.map_shapes(f);
             }
+            TKind::Blkdiag(parts) => parts.iter_mut().for_each(|p| p.map_shapes(f)),
             TKind::Neg(a)
             | TKind::Transpose(a)
             | TKind::He(a)
             | TKind::Trace(a)
             | TKind::Inv(a)
+            | TKind::Index { arg: a, .. }
+            | TKind::DiagOf(a)
+            | TKind::DiagMat(a)
+            | TKind::Func(_, a)
             | TKind::Broadcast(a) => a.map_shapes(f),
             TKind::Block(rows) => {
                 for r in rows {
@@ -103,15 +126,21 @@ impl TExpr {
             | TKind::Sub(a, b)
             | TKind::Scale(a, b)
             | TKind::MatMul(a, b)
+            | TKind::Kron(a, b)
             | TKind::Div(a, b) => {
                 a.visit(f);
                 b.visit(f);
             }
+            TKind::Blkdiag(parts) => parts.iter().for_each(|p| p.visit(f)),
             TKind::Neg(a)
             | TKind::Transpose(a)
             | TKind::He(a)
             | TKind::Trace(a)
             | TKind::Inv(a)
+            | TKind::Index { arg: a, .. }
+            | TKind::DiagOf(a)
+            | TKind::DiagMat(a)
+            | TKind::Func(_, a)
             | TKind::Broadcast(a) => a.visit(f),
             TKind::Block(rows) => {
                 for r in rows {

@@ -40,7 +40,7 @@ mod affine;
 mod output;
 
 pub use affine::{AffineMat, LinExpr};
-pub use output::{OutputError, OutputExpr};
+pub use output::{kron, OutFn, OutputError, OutputExpr};
 
 use faer::Mat;
 
@@ -78,6 +78,12 @@ pub enum IrError {
         text: String,
         unknown: usize,
         count: usize,
+    },
+    #[error("cone constraint {index} ({text}) has {len} coordinates (an exponential cone has 3, a second-order cone at least 1)")]
+    BadCone {
+        index: usize,
+        text: String,
+        len: usize,
     },
     #[error("constraint {index} ({text}) has margin {margin}, expected a finite value >= 0")]
     BadMargin {
@@ -262,6 +268,37 @@ pub struct Constraint {
     pub origin: Origin,
 }
 
+/// A cone that is not semidefinite, nonnegative or zero (the epigraphs of
+/// `normfro`, `log` and `logdet`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub enum ConeKind {
+    /// `(t, v_1, ..., v_k)` with `||v||_2 <= t`.
+    SecondOrder,
+    /// `(x, y, z)` in the closure of `{y > 0, y exp(x / y) <= z}` (Clarabel's
+    /// convention); `(u, 1, z)` says `u <= log z`.
+    Exp,
+}
+
+impl ConeKind {
+    /// Short name used in reports.
+    pub fn label(self) -> &'static str {
+        match self {
+            ConeKind::SecondOrder => "soc",
+            ConeKind::Exp => "exp",
+        }
+    }
+}
+
+/// A constraint `(args_1(x), ..., args_k(x))` in a [`ConeKind`] cone. Kept
+/// apart from [`Constraint`] (whose matrix kinds every consumer of the IR
+/// knows); compiled after all of them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConeConstraint {
+    pub kind: ConeKind,
+    pub args: Vec<LinExpr>,
+    pub origin: Origin,
+}
+
 /// The objective.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub enum Objective {
@@ -302,6 +339,8 @@ pub struct Problem {
     pub objective: Objective,
     pub outputs: Vec<Output>,
     pub settings: ProblemSettings,
+    /// Second-order and exponential cone constraints (see [`ConeConstraint`]).
+    pub cones: Vec<ConeConstraint>,
 }
 
 impl Problem {
@@ -398,6 +437,29 @@ impl Problem {
                     errs.push(IrError::UnknownOutOfRange {
                         index,
                         text: text(),
+                        unknown: k,
+                        count: n,
+                    });
+                }
+            }
+        }
+        for (index, c) in self.cones.iter().enumerate() {
+            let bad_len = match c.kind {
+                ConeKind::Exp => c.args.len() != 3,
+                ConeKind::SecondOrder => c.args.is_empty(),
+            };
+            if bad_len {
+                errs.push(IrError::BadCone {
+                    index,
+                    text: c.origin.text.clone(),
+                    len: c.args.len(),
+                });
+            }
+            if let Some(k) = c.args.iter().filter_map(LinExpr::max_index).max() {
+                if k >= n {
+                    errs.push(IrError::UnknownOutOfRange {
+                        index: self.constraints.len() + index,
+                        text: c.origin.text.clone(),
                         unknown: k,
                         count: n,
                     });

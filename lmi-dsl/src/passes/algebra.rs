@@ -199,7 +199,9 @@ pub fn mentions(e: &Expr, names: &BTreeSet<String>) -> bool {
         ExprKind::Num(_) | ExprKind::Identity | ExprKind::Literal(_) => false,
         ExprKind::Block(rows) => rows.iter().flatten().any(|x| mentions(x, names)),
         ExprKind::Call { args, .. } => args.iter().any(|x| mentions(x, names)),
-        ExprKind::Neg(a) | ExprKind::Transpose(a) => mentions(a, names),
+        ExprKind::Neg(a) | ExprKind::Transpose(a) | ExprKind::Index { base: a, .. } => {
+            mentions(a, names)
+        }
         ExprKind::Binary { lhs, rhs, .. } => mentions(lhs, names) || mentions(rhs, names),
     }
 }
@@ -208,7 +210,11 @@ pub fn mentions(e: &Expr, names: &BTreeSet<String>) -> bool {
 pub fn expand(e: &Expr, names: &Names) -> Result<Vec<Mono>, AlgebraError> {
     Ok(match &e.kind {
         ExprKind::Num(v) => vec![Mono::scalar(*v)],
-        ExprKind::Name(_) | ExprKind::Identity | ExprKind::Literal(_) | ExprKind::Block(_) => {
+        ExprKind::Name(_)
+        | ExprKind::Identity
+        | ExprKind::Literal(_)
+        | ExprKind::Block(_)
+        | ExprKind::Index { .. } => {
             vec![Mono {
                 coef: 1.0,
                 factors: vec![Factor {
@@ -494,7 +500,9 @@ pub fn is_scalar(e: &Expr, names: &Names) -> bool {
     match &e.kind {
         ExprKind::Num(_) => true,
         ExprKind::Name(n) => names.scalars.contains(n),
-        ExprKind::Neg(a) | ExprKind::Transpose(a) => is_scalar(a, names),
+        ExprKind::Neg(a) | ExprKind::Transpose(a) | ExprKind::Index { base: a, .. } => {
+            is_scalar(a, names)
+        }
         ExprKind::Binary { lhs, rhs, .. } => is_scalar(lhs, names) && is_scalar(rhs, names),
         _ => false,
     }

@@ -44,7 +44,7 @@ fn find_atom(e: &Expr) -> Option<&Expr> {
         }
     }
     match &e.kind {
-        ExprKind::Neg(a) | ExprKind::Transpose(a) => find_atom(a),
+        ExprKind::Neg(a) | ExprKind::Transpose(a) | ExprKind::Index { base: a, .. } => find_atom(a),
         ExprKind::Block(rows) => rows.iter().flatten().find_map(find_atom),
         ExprKind::Call { args, .. } => args.iter().find_map(find_atom),
         ExprKind::Binary { lhs, rhs, .. } => find_atom(lhs).or_else(|| find_atom(rhs)),
@@ -75,7 +75,6 @@ pub fn run(spec: &Spec) -> Result<Spec, Vec<Diagnostic>> {
             .constraints
             .iter()
             .any(|c| find_atom(&c.relation.lhs).is_some() || find_atom(&c.relation.rhs).is_some()),
-        Item::Output(o) => find_atom(&o.expr).is_some(),
         _ => false,
     });
     if !mentions_atom {
@@ -128,13 +127,7 @@ pub fn run(spec: &Spec) -> Result<Spec, Vec<Diagnostic>> {
                 new_vars.push(Ident { name: t, span });
                 o.expr = tv;
             }
-            Item::Output(o) => {
-                if let Some(a) = find_atom(&o.expr) {
-                    errors.push(
-                        misplaced(a).with_note("eigenvalues of outputs are not computed yet"),
-                    );
-                }
-            }
+            // In outputs the atoms are evaluated after the solve.
             Item::SubjectTo(s) => {
                 for c in &mut s.constraints {
                     match rewrite(&c.relation) {

@@ -152,7 +152,9 @@ fn degree(e: &Expr, n: &str) -> Option<u32> {
     Some(match &e.kind {
         ExprKind::Name(m) => u32::from(m == n),
         ExprKind::Num(_) | ExprKind::Identity | ExprKind::Literal(_) => 0,
-        ExprKind::Neg(a) | ExprKind::Transpose(a) => degree(a, n)?,
+        ExprKind::Neg(a) | ExprKind::Transpose(a) | ExprKind::Index { base: a, .. } => {
+            degree(a, n)?
+        }
         ExprKind::Block(rows) => {
             let mut d = 0;
             for x in rows.iter().flatten() {
@@ -188,7 +190,7 @@ fn non_affine<'e>(e: &'e Expr, n: &str) -> Option<&'e Expr> {
         return None;
     }
     let children: Vec<&Expr> = match &e.kind {
-        ExprKind::Neg(a) | ExprKind::Transpose(a) => vec![a],
+        ExprKind::Neg(a) | ExprKind::Transpose(a) | ExprKind::Index { base: a, .. } => vec![a],
         ExprKind::Block(rows) => rows.iter().flatten().collect(),
         ExprKind::Call { args, .. } => args.iter().collect(),
         ExprKind::Binary { lhs, rhs, .. } => vec![lhs, rhs],
@@ -213,6 +215,11 @@ fn substitute(e: &Expr, n: &str, v: &Expr) -> Expr {
         }
         ExprKind::Neg(a) => ExprKind::Neg(Box::new(substitute(a, n, v))),
         ExprKind::Transpose(a) => ExprKind::Transpose(Box::new(substitute(a, n, v))),
+        ExprKind::Index { base, rows, cols } => ExprKind::Index {
+            base: Box::new(substitute(base, n, v)),
+            rows: rows.clone(),
+            cols: cols.clone(),
+        },
         ExprKind::Block(rows) => ExprKind::Block(
             rows.iter()
                 .map(|r| r.iter().map(|x| substitute(x, n, v)).collect())

@@ -224,7 +224,9 @@ fn expr_names(e: &Expr, used: &mut std::collections::BTreeSet<String>) {
         }
         ExprKind::Block(rows) => rows.iter().flatten().for_each(|x| expr_names(x, used)),
         ExprKind::Call { args, .. } => args.iter().for_each(|x| expr_names(x, used)),
-        ExprKind::Neg(a) | ExprKind::Transpose(a) => expr_names(a, used),
+        ExprKind::Neg(a) | ExprKind::Transpose(a) | ExprKind::Index { base: a, .. } => {
+            expr_names(a, used)
+        }
         ExprKind::Binary { lhs, rhs, .. } => {
             expr_names(lhs, used);
             expr_names(rhs, used)
@@ -270,7 +272,9 @@ impl Scan<'_> {
             ExprKind::Name(n) => n == self.y,
             ExprKind::Block(rows) => rows.iter().flatten().any(|x| self.contains_y(x)),
             ExprKind::Call { args, .. } => args.iter().any(|x| self.contains_y(x)),
-            ExprKind::Neg(a) | ExprKind::Transpose(a) => self.contains_y(a),
+            ExprKind::Neg(a) | ExprKind::Transpose(a) | ExprKind::Index { base: a, .. } => {
+                self.contains_y(a)
+            }
             ExprKind::Binary { lhs, rhs, .. } => self.contains_y(lhs) || self.contains_y(rhs),
             _ => false,
         }
@@ -396,6 +400,11 @@ impl Scan<'_> {
             }
             ExprKind::Neg(a) => ExprKind::Neg(Box::new(self.go(a, false)?)),
             ExprKind::Transpose(a) => ExprKind::Transpose(Box::new(self.go(a, false)?)),
+            ExprKind::Index { base, rows, cols } => ExprKind::Index {
+                base: Box::new(self.go(base, false)?),
+                rows: rows.clone(),
+                cols: cols.clone(),
+            },
             ExprKind::Binary { op, lhs, rhs } => ExprKind::Binary {
                 op: *op,
                 lhs: Box::new(self.go(lhs, false)?),

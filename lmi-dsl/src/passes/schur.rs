@@ -101,7 +101,7 @@ fn has_inv(e: &Expr) -> bool {
     match &e.kind {
         ExprKind::Call { func, args } => func.name == "inv" || args.iter().any(has_inv),
         ExprKind::Block(rows) => rows.iter().flatten().any(has_inv),
-        ExprKind::Neg(a) | ExprKind::Transpose(a) => has_inv(a),
+        ExprKind::Neg(a) | ExprKind::Transpose(a) | ExprKind::Index { base: a, .. } => has_inv(a),
         ExprKind::Binary {
             op: BinOp::Div,
             lhs,

@@ -114,7 +114,9 @@ fn collect_names(e: &Expr, out: &mut BTreeSet<String>) {
         ExprKind::Num(_) | ExprKind::Identity | ExprKind::Literal(_) => {}
         ExprKind::Block(rows) => rows.iter().flatten().for_each(|x| collect_names(x, out)),
         ExprKind::Call { args, .. } => args.iter().for_each(|x| collect_names(x, out)),
-        ExprKind::Neg(a) | ExprKind::Transpose(a) => collect_names(a, out),
+        ExprKind::Neg(a) | ExprKind::Transpose(a) | ExprKind::Index { base: a, .. } => {
+            collect_names(a, out)
+        }
         ExprKind::Binary { lhs, rhs, .. } => {
             collect_names(lhs, out);
             collect_names(rhs, out);
@@ -140,6 +142,11 @@ fn substitute(e: &Expr, defs: &BTreeMap<String, (Expr, Ident)>) -> Expr {
         },
         ExprKind::Neg(a) => ExprKind::Neg(Box::new(substitute(a, defs))),
         ExprKind::Transpose(a) => ExprKind::Transpose(Box::new(substitute(a, defs))),
+        ExprKind::Index { base, rows, cols } => ExprKind::Index {
+            base: Box::new(substitute(base, defs)),
+            rows: rows.clone(),
+            cols: cols.clone(),
+        },
         ExprKind::Binary { op, lhs, rhs } => ExprKind::Binary {
             op: *op,
             lhs: Box::new(substitute(lhs, defs)),

@@ -228,11 +228,28 @@ pub enum ExprKind {
     Neg(Box<Expr>),
     /// `M'`
     Transpose(Box<Expr>),
+    /// `M[rows, cols]`: 1-based, ranges inclusive (`X[1:3, 2]`, `X[:, 1]`).
+    Index {
+        base: Box<Expr>,
+        rows: IndexRange,
+        cols: IndexRange,
+    },
     Binary {
         op: BinOp,
         lhs: Box<Expr>,
         rhs: Box<Expr>,
     },
+}
+
+/// One side of an index `M[rows, cols]`, 1-based and inclusive.
+#[derive(Clone, Debug, PartialEq)]
+pub enum IndexRange {
+    /// `:`, every row (or column).
+    All,
+    /// `i`: one row.
+    One(DimExpr),
+    /// `lo:hi`, rows `lo` to `hi` inclusive.
+    Span(DimExpr, DimExpr),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -19,7 +19,7 @@ static PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
         .op(Op::infix(Rule::add, Assoc::Left) | Op::infix(Rule::sub, Assoc::Left))
         .op(Op::infix(Rule::mul, Assoc::Left) | Op::infix(Rule::div, Assoc::Left))
         .op(Op::prefix(Rule::neg))
-        .op(Op::postfix(Rule::transpose))
+        .op(Op::postfix(Rule::transpose) | Op::postfix(Rule::index))
 });
 
 /// Parses a whole specification. A syntax error is one diagnostic (pest stops
@@ -432,6 +432,19 @@ fn expr(pair: Pair<Rule>) -> Result<Expr, Diagnostic> {
         .map_postfix(|lhs, op| {
             let lhs = lhs?;
             let span = lhs.span.to(span_of(&op));
+            if op.as_rule() == Rule::index {
+                let mut it = op.into_inner();
+                let rows = index_range(next(&mut it, span)?)?;
+                let cols = index_range(next(&mut it, span)?)?;
+                return Ok(Expr::new(
+                    ExprKind::Index {
+                        base: Box::new(lhs),
+                        rows,
+                        cols,
+                    },
+                    span,
+                ));
+            }
             Ok(Expr::new(ExprKind::Transpose(Box::new(lhs)), span))
         })
         .map_infix(|lhs, op, rhs| {
@@ -454,6 +467,23 @@ fn expr(pair: Pair<Rule>) -> Result<Expr, Diagnostic> {
             ))
         })
         .parse(pair.into_inner())
+}
+
+/// `:`, `i` or `lo:hi` of an index.
+fn index_range(pair: Pair<Rule>) -> Result<IndexRange, Diagnostic> {
+    let span = span_of(&pair);
+    match pair.as_rule() {
+        Rule::index_all => Ok(IndexRange::All),
+        Rule::index_range => {
+            let mut it = pair.into_inner();
+            let lo = dim_expr(next(&mut it, span)?)?;
+            Ok(match it.next() {
+                Some(hi) => IndexRange::Span(lo, dim_expr(hi)?),
+                None => IndexRange::One(lo),
+            })
+        }
+        _ => Err(grammar_bug(&pair)),
+    }
 }
 
 fn primary(pair: Pair<Rule>) -> Result<Expr, Diagnostic> {
@@ -504,6 +534,7 @@ fn describe(rule: &Rule) -> &'static str {
         Rule::expr | Rule::neg => "an expression",
         Rule::add | Rule::sub | Rule::mul | Rule::div => "an operator",
         Rule::transpose => "`'`",
+        Rule::index | Rule::index_all | Rule::index_range => "an index `[i, j]`",
         Rule::rel_eq
         | Rule::rel_le
         | Rule::rel_ge

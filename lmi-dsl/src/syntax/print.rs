@@ -152,6 +152,16 @@ fn dim_prec(d: &DimExpr, min: u8) -> String {
     }
 }
 
+/// `:`, `i` or `lo:hi`.
+fn index_range(r: &crate::syntax::ast::IndexRange) -> String {
+    use crate::syntax::ast::IndexRange;
+    match r {
+        IndexRange::All => ":".into(),
+        IndexRange::One(d) => dim_expr(d),
+        IndexRange::Span(a, b) => format!("{}:{}", dim_expr(a), dim_expr(b)),
+    }
+}
+
 /// Canonical text of an expression.
 pub fn expr(e: &Expr) -> String {
     expr_prec(e, 0)
@@ -191,6 +201,15 @@ fn expr_prec(e: &Expr, min: u8) -> String {
         }
         ExprKind::Neg(a) => (P_NEG, format!("-{}", expr_prec(a, P_NEG))),
         ExprKind::Transpose(a) => (P_POSTFIX, format!("{}'", expr_prec(a, P_POSTFIX))),
+        ExprKind::Index { base, rows, cols } => (
+            P_POSTFIX,
+            format!(
+                "{}[{}, {}]",
+                expr_prec(base, P_POSTFIX),
+                index_range(rows),
+                index_range(cols)
+            ),
+        ),
         ExprKind::Binary { op, lhs, rhs } => {
             let p = match op {
                 BinOp::Add | BinOp::Sub => P_ADD,
