@@ -108,7 +108,8 @@ fn nothing_to_solve(spec: &ast::Spec, e: &Elaborated) -> Option<Diagnostic> {
             .with_note("declare the unknowns, for example `var P : sym(n)` or `var g : scalar`"),
         );
     }
-    if e.constraints.is_empty() {
+    // An atom of the objective (`minimize norm2(M)`) brings its own constraints.
+    if e.constraints.is_empty() && e.objective.as_ref().is_none_or(|o| o.atoms.is_empty()) {
         let (at, label) = match subject {
             Some(s) => (s, "`subject to` with no constraint"),
             None => (

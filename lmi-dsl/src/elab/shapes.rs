@@ -800,9 +800,9 @@ impl Elaborator<'_> {
                     d = d.with_note(format!(
                         "`{func}` is declared here as a matrix, not a function: entries are not indexed with `{func}(i, j)`"
                     ))
-                    .with_note(
-                        "hint: state the constraint on the whole matrix (a block `[A, B; C, D]`, `.<=`/`.>=` elementwise), or declare the entry as its own `var`",
-                    );
+                    .with_note(format!(
+                        "hint: index with square brackets, 1-based: `{func}[i, j]`, a block `{func}[1:2, 2:3]`, a column `{func}[:, j]`"
+                    ));
                 } else if let Some(k) = FUNCTIONS.iter().find(|f| edit_distance(f, func) <= 2) {
                     d = d.with_note(format!("did you mean `{k}`?"));
                 }
