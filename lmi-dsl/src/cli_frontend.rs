@@ -343,6 +343,8 @@ pub fn run_solve(
 pub struct ExportTargets {
     /// `--sdpa OUT`: SDPA sparse format (`.dat-s`).
     pub sdpa: Option<std::path::PathBuf>,
+    /// `--cbf OUT`: the Conic Benchmark Format (`.cbf`, [`crate::cbf`]).
+    pub cbf: Option<std::path::PathBuf>,
 }
 
 /// The same file, for the rule that no command writes over a file it read.
@@ -360,21 +362,24 @@ fn same_file(a: &Path, b: &Path) -> bool {
 /// constant term of the objective is not representable; both are stated
 /// in the file's comments and on stdout.
 pub fn run_export(path: &Path, inputs: &Inputs, targets: &ExportTargets) -> i32 {
-    let Some(out_path) = &targets.sdpa else {
-        errln!("error: lmi export: give an output, `--sdpa OUT`");
+    if targets.sdpa.is_none() && targets.cbf.is_none() {
+        errln!("error: lmi export: give an output, `--sdpa OUT` or `--cbf OUT`");
         return EXIT_BAD_INPUT;
-    };
+    }
     let mut read: Vec<&Path> = vec![path];
     for d in &inputs.data {
         read.push(Path::new(d.split_once('=').map_or(d.as_str(), |(_, p)| p)));
     }
-    if let Some(r) = read.iter().find(|r| same_file(r, out_path)) {
-        errln!(
-            "error: --sdpa {}: that is an input ({}); choose another output file",
-            out_path.display(),
-            r.display()
-        );
-        return EXIT_BAD_INPUT;
+    for (flag, out) in [("--sdpa", &targets.sdpa), ("--cbf", &targets.cbf)] {
+        let Some(out_path) = out else { continue };
+        if let Some(r) = read.iter().find(|r| same_file(r, out_path)) {
+            errln!(
+                "error: {flag} {}: that is an input ({}); choose another output file",
+                out_path.display(),
+                r.display()
+            );
+            return EXIT_BAD_INPUT;
+        }
     }
     let f = match front(path, inputs.eps) {
         Ok(f) => f,
@@ -392,6 +397,29 @@ pub fn run_export(path: &Path, inputs: &Inputs, targets: &ExportTargets) -> i32 
             errln!("{e}");
             return EXIT_BAD_INPUT;
         }
+    };
+    if let Some(out_path) = &targets.cbf {
+        let text = match crate::cbf::write(&canonical) {
+            Ok(t) => t,
+            Err(e) => {
+                errln!("error: {e}");
+                return EXIT_BAD_INPUT;
+            }
+        };
+        if let Err(e) = std::fs::write(out_path, text) {
+            errln!("error: cannot write {}: {e}", out_path.display());
+            return EXIT_BAD_INPUT;
+        }
+        outln!(
+            "wrote {}: CBF, {} unknowns, {} constraint(s) and {} cone constraint(s); the objective in the user's sense",
+            out_path.display(),
+            canonical.num_unknowns(),
+            canonical.constraints.len(),
+            canonical.cones.len()
+        );
+    }
+    let Some(out_path) = &targets.sdpa else {
+        return EXIT_CERTIFIED;
     };
     let text = match crate::sdpa::write(&canonical) {
         Ok(t) => t,

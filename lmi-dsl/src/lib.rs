@@ -70,6 +70,9 @@ pub mod report;
 // SDPA files and the SDPLIB table.
 pub mod sdpa;
 
+/// The Conic Benchmark Format writer (`lmi export --cbf`).
+pub mod cbf;
+
 pub mod sdplib;
 
 // The front end, the bound-uncertainty check, the library entry point, the CLI.

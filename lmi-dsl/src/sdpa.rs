@@ -332,6 +332,11 @@ pub fn read_file(path: &std::path::Path) -> Result<Problem, SdpaError> {
 /// and are stated in a comment, as is a sign flip for `maximize`.
 pub fn write(problem: &Problem) -> Result<String, SdpaError> {
     let conic = compile(problem)?;
+    if !conic.tail_cones.is_empty() {
+        return Err(SdpaError::Unsupported(
+            "second-order and exponential cones (normfro, log, logdet) have no SDPA form; write CBF (`--cbf OUT`)".into(),
+        ));
+    }
     // F(x) = sum_k F_k x_k - F_0 >= 0 is s = b - A x in K with F_k = -A_k, F_0 = -b.
     // Blocks: one per PSD cone; all zero / nonneg rows gathered into one diagonal block,
     // zero rows as the pair  s >= 0, -s >= 0.

@@ -64,8 +64,9 @@ enum Command {
         eps: f64,
     },
     /// Write a spec, its data bound, for another solver: `--sdpa OUT` (SDPA
-    /// sparse format, readable by `lmi sdpa`, SDPA, CSDP, MOSEK, SCS).
-    /// `maximize f` is written as `minimize -f`.
+    /// sparse format, readable by `lmi sdpa`, SDPA, CSDP, MOSEK, SCS;
+    /// `maximize f` is written as `minimize -f`) and/or `--cbf OUT` (Conic
+    /// Benchmark Format, with second-order and exponential cones; MOSEK).
     Export {
         file: PathBuf,
         #[command(flatten)]
@@ -73,6 +74,9 @@ enum Command {
         /// Write the SDPA sparse format (`.dat-s`) to this file.
         #[arg(long, value_name = "OUT")]
         sdpa: Option<PathBuf>,
+        /// Write the Conic Benchmark Format (`.cbf`) to this file.
+        #[arg(long, value_name = "OUT")]
+        cbf: Option<PathBuf>,
     },
     /// Solve an SDPA sparse file (`.dat-s`); the objective is SDPA's primal c'x.
     Sdpa {
@@ -366,9 +370,17 @@ fn main() -> ExitCode {
                 EXIT_BAD_INPUT
             }
         }
-        Command::Export { file, inputs, sdpa } => match inputs.inputs() {
+        Command::Export {
+            file,
+            inputs,
+            sdpa,
+            cbf,
+        } => match inputs.inputs() {
             Ok(i) => {
-                let targets = lmi_dsl::cli_frontend::ExportTargets { sdpa: sdpa.clone() };
+                let targets = lmi_dsl::cli_frontend::ExportTargets {
+                    sdpa: sdpa.clone(),
+                    cbf: cbf.clone(),
+                };
                 lmi_dsl::cli_frontend::run_export(file, &i, &targets)
             }
             Err(e) => {
