@@ -1081,8 +1081,32 @@ impl Elaborator<'_> {
         ctx.propagate();
         let names = self.free_names();
         let mut ok = true;
-        for &r in &ctx.failed {
+        // Cascades: a failed requirement one of whose operands contains
+        // another failed requirement follows from it (the operand's shape
+        // came from a contradiction). Only the root causes are reported,
+        // each saying how many errors it explains.
+        let inside = |a: Span, b: Span| a.start <= b.start && b.end <= a.end;
+        let explains = |root: usize, r: usize| {
+            let (rs, s) = (ctx.reasons[root].span, ctx.reasons[r].span);
+            root != r
+                && ctx.reasons[r].parts.iter().any(|(p, _, _)| inside(*p, rs))
+                && (inside(s, rs) && (s != rs || root < r))
+        };
+        let failed: Vec<usize> = ctx.failed.iter().copied().collect();
+        let roots: Vec<usize> = failed
+            .iter()
+            .copied()
+            .filter(|&r| !failed.iter().any(|&q| explains(q, r)))
+            .collect();
+        for &r in &roots {
             ok = false;
+            // Each dependent error is counted once, by the first root that explains it.
+            let explained = failed
+                .iter()
+                .filter(|&&q| {
+                    !roots.contains(&q) && roots.iter().find(|&&x| explains(x, q)) == Some(&r)
+                })
+                .count();
             let reason = &ctx.reasons[r];
             let mut label = reason.label.clone();
             let mut secondary = Vec::new();
@@ -1103,6 +1127,11 @@ impl Elaborator<'_> {
             d = d
                 .with_note(format!("expected: {}", reason.expected))
                 .with_note(format!("found: {}", found.join(", ")));
+            if explained > 0 {
+                d = d.with_note(format!(
+                    "{explained} further shape error(s) in this expression follow from this one and are not shown"
+                ));
+            }
             self.diags.push(d);
         }
         if !ok {
