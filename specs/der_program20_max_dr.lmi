@@ -1,7 +1,8 @@
 # The largest remainder bound dr for which program (20) with the decay rate
 # alpha and the gain limit kmax (der_program20_limited.lmi) stays feasible:
 # the robustness margin of the data-driven design (without the gain limit
-# every dr is feasible: Y, hence K, may grow without bound). The remainder set is
+# the program stayed feasible at every dr tried on the test data, up to
+# 1000). The remainder set is
 # R = E D with D D' <= dr^2 diag(dd1, dd2)^2 (as in der_program20.lmi); dr
 # enters the block form the passes derive through lambda * dr^2 (lambda the
 # multiplier of Petersen's lemma), a product with an unknown, so it is found

@@ -464,3 +464,18 @@ fn cone_membership_values() {
     assert!(tail_membership(Exp, &[-1.0, 0.0, (-1f64).exp()], true).abs() < 1e-15);
     assert!(tail_membership(Exp, &[1.0, 0.0, 1.0], true) < 0.0);
 }
+
+#[test]
+fn the_worked_spec_gives_the_steiner_inellipse() {
+    let path = format!(
+        "{}/../specs/max_volume_ellipsoid.lmi",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(&path).expect("spec");
+    let s = solve(&text, &[]);
+    let want = -(6.0 * 3f64.sqrt()).ln();
+    assert!(close(objective(&s), want, 1e-6), "{}", objective(&s));
+    let area = output(&s, "area")[(0, 0)];
+    let want = std::f64::consts::PI / (6.0 * 3f64.sqrt());
+    assert!(close(area, want, 1e-6), "{area} vs {want}");
+}

@@ -61,8 +61,49 @@
 //! M, in the convex places only: `minimize lambda_max(M)`, `maximize
 //! lambda_min(M)`, `lambda_max(M) <= s`, `lambda_min(M) >= s` (the atoms
 //! pass writes them as `M <= t * I` with a new scalar `t`).
-//! Precedence, loosest first: `+ -`, `* /`, unary `-`, `'`. A `1 x 1` factor
-//! of a product is a scalar multiple.
+//! Precedence, loosest first: `+ -`, `* /`, unary `-`, `'` and indexing.
+//! A `1 x 1` factor of a product is a scalar multiple.
+//!
+//! Indexing is **1-based** with ranges **inclusive at both ends** (MATLAB's
+//! convention, and that of every message: entry `(1, 2)`, block row 1):
+//! `X[i, j]` is an entry (`1 x 1`), `X[1:3, 2:4]` a block, `X[:, j]` a
+//! column, `X[i, :]` a row; an index is a dimension expression (`X[n, n]`,
+//! `X[1:n, n + 1:2 * n]`). Bounds known when the spec is read are checked
+//! then, the others when the data fix the sizes; both errors name the
+//! index's line and column. A block of a symmetric matrix with equal row and
+//! column ranges is symmetric. `X(i, j)` is not indexing (its error says so).
+//!
+//! Structure: `diag(M)` of a square M is its diagonal as a column; `diag(v)`
+//! of a vector (`n x 1` or `1 x n`) the diagonal matrix; `blkdiag(A, B,
+//! ...)` the block-diagonal matrix; `kron(A, B)` the Kronecker product, with
+//! one factor free of decision variables (so that it stays affine).
+//!
+//! Atoms with a cone of their own, in their convex places only (the atom is
+//! the whole side of a scalar `<=`/`>=`, or a term `c * f(M)` with a number
+//! `c` of the objective, with affine terms beside it):
+//!
+//! | atom | convexity | allowed | compiled as |
+//! |------|-----------|---------|-------------|
+//! | `logdet(M)`, M symmetric | concave | `maximize logdet(M)`, `minimize -logdet(M)`, `logdet(M) >= s` | `[M, L; L', diag(diag(L))] >= 0`, L lower triangular, and exponential cones `u_i <= log L_ii`, `sum u_i >= s` (exact) |
+//! | `log(x)`, x scalar | concave | `maximize log(x)`, `log(x) >= s` | one exponential cone `(s, 1, x)` |
+//! | `norm2(M)` (largest singular value) | convex | `minimize norm2(M)`, `norm2(M) <= s` | `[s I, M; M', s I] >= 0` |
+//! | `normfro(M)` (Frobenius) | convex | `minimize normfro(M)`, `normfro(M) <= s` | one second-order cone `(s, entries of M)` |
+//!
+//! The other direction (`minimize logdet(X)`, `maximize normfro(X)`,
+//! `logdet(X) <= 1`, an atom inside a larger expression) is an error naming
+//! its line and column. The value of the objective is reported with the
+//! atom; the check covers every cone with its own residual (second-order:
+//! `t - ||v||`; exponential: `z - y exp(x / y)`, and their dual cones).
+//!
+//! Functions of constants and of outputs (evaluated numerically): `sqrt`,
+//! `abs`, `log` (elementwise), `eig` (eigenvalues of a symmetric matrix,
+//! ascending, a column), `logdet`, `norm2`, `normfro`, `lambda_max`,
+//! `lambda_min`, `diag`, `blkdiag`, `kron` and indexing: `output e =
+//! eig(P)`, `output s = sqrt(abs(x))`; `P >= sqrt(2) * I` is a constant.
+//!
+//! When one shape error makes the enclosing operations wrong too (`A' * P +
+//! P * A` with a 3 x 3 `A` and a 2 x 2 `P`), only the root cause is reported,
+//! with the number of errors it explains.
 //!
 //! Relations: `==`; `<= >= < >` in the semidefinite order between square,
 //! provably symmetric sides (`<` and `>` with a stated margin `eps`);
