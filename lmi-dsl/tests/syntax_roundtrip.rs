@@ -243,6 +243,13 @@ fn expr() -> impl Strategy<Value = Expr> {
                 .prop_map(|(op, a, b)| bin(op, a, b)),
             (ident(), prop::collection::vec(inner.clone(), 0..3))
                 .prop_map(|(func, args)| e(ExprKind::Call { func, args })),
+            (inner.clone(), index_range(), index_range()).prop_map(|(a, rows, cols)| e(
+                ExprKind::Index {
+                    base: Box::new(a),
+                    rows,
+                    cols
+                }
+            )),
             (1usize..3, 1usize..3)
                 .prop_flat_map(move |(r, c)| prop::collection::vec(
                     prop::collection::vec(inner.clone(), c),
@@ -256,6 +263,15 @@ fn expr() -> impl Strategy<Value = Expr> {
                 .prop_map(|rows| e(ExprKind::Block(rows))),
         ]
     })
+}
+
+/// `:`, `i` or `lo:hi` of an index `X[rows, cols]`.
+fn index_range() -> impl Strategy<Value = IndexRange> {
+    prop_oneof![
+        Just(IndexRange::All),
+        dim_expr().prop_map(IndexRange::One),
+        (dim_expr(), dim_expr()).prop_map(|(a, b)| IndexRange::Span(a, b)),
+    ]
 }
 
 fn dim_expr() -> impl Strategy<Value = DimExpr> {

@@ -23,6 +23,7 @@ const LAYERS: &[&str] = &[
     "pipeline",
     "report",
     "sdpa",
+    "cbf",
     "sdplib",
     "front",
     "bound_check",

@@ -128,7 +128,15 @@ impl OutFn {
             }) {
                 return Err(domain("a symmetric matrix"));
             }
-            crate::check::sym_eigenvalues(a).ok_or(domain("finite entries"))
+            if (0..c).any(|j| (0..r).any(|i| !a[(i, j)].is_finite())) {
+                return Err(domain("finite entries"));
+            }
+            if r == 0 {
+                return Ok(Vec::new());
+            }
+            let s = Mat::from_fn(r, c, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
+            s.self_adjoint_eigenvalues(faer::Side::Lower)
+                .map_err(|_| domain("an eigenvalue decomposition that converges"))
         };
         let scalar = |v: f64| Mat::from_fn(1, 1, |_, _| v);
         Ok(match self {
