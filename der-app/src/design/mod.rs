@@ -20,6 +20,7 @@
 //! to SI: K_SI = D_u K_pu D_x^-1.
 
 pub mod certify;
+pub mod integral;
 pub mod prior_bound;
 pub mod remainder;
 
@@ -115,6 +116,9 @@ pub struct DesignOptions {
     /// units of X1); `None` keeps the spec's DD = I. A bound derived from the
     /// priors ([`crate::design::prior_bound`]) is passed here with dr = 1.
     pub dd: Option<[f64; 2]>,
+    /// Integral action: design [K K_i] on the state augmented with the
+    /// integrals of the current errors ([`integral`]).
+    pub integral: bool,
 }
 
 impl Default for DesignOptions {
@@ -125,6 +129,7 @@ impl Default for DesignOptions {
             dr: 1.0,
             per_unit: None,
             dd: None,
+            integral: false,
         }
     }
 }
@@ -180,6 +185,10 @@ pub struct DesignOutcome {
     /// K in SI units (rows: v_s, omega_s; columns: i_od, i_oq, delta), when solved.
     #[serde(rename = "K")]
     pub k: Option<Gain>,
+    /// K_i in SI (rows: v_s, omega_s; columns: the integrals of the i_od,
+    /// i_oq errors), for an integral design: u = ue + K x~ + K_i z.
+    #[serde(rename = "K_i")]
+    pub k_i: Option<integral::IntegralGain>,
     /// The lambda multiplier and lambda_min(P), when solved (printed, not
     /// in the JSON).
     #[serde(skip)]
@@ -189,9 +198,14 @@ pub struct DesignOutcome {
     /// The data-only test of the assumed bound, in the design's units.
     pub remainder: RemainderTest,
     /// eig(A + B K) for the analytic A, B (known in simulation; nominal
-    /// parameters for user data); in JSON as [re, im] pairs.
-    #[serde(serialize_with = "crate::num::serialize_eigenvalues")]
+    /// parameters for user data). In JSON (with the augmented ones) as
+    /// `closed_loop_eigenvalues`, see [`to_json`].
+    #[serde(skip)]
     pub closed_loop_eigenvalues: Option<[c64; 3]>,
+    /// eig(A_a + B_a [K K_i]) of the augmented analytic linearisation, for
+    /// an integral design (then `closed_loop_eigenvalues` is None).
+    #[serde(skip)]
+    pub augmented_eigenvalues: Option<Vec<faer::c64>>,
     /// The units of the design ("SI" or "per unit").
     pub units: String,
     /// The data reductions lmi-dsl applied (`Y : T rows -> Z_Y : r rows`);
@@ -203,6 +217,9 @@ pub struct DesignOutcome {
 impl DesignOutcome {
     /// Whether A + B K is Hurwitz for the analytic A, B.
     pub fn model_stable(&self) -> Option<bool> {
+        if let Some(ev) = &self.augmented_eigenvalues {
+            return Some(ev.iter().all(|e| e.re < 0.0));
+        }
         self.closed_loop_eigenvalues
             .map(|e| e.iter().all(|z| z.re < 0.0))
     }
@@ -303,9 +320,15 @@ pub fn design(data: &DesignData, options: &DesignOptions) -> Result<DesignOutcom
         to_mat(&data.x0, &sx),
         to_mat(&data.u0, &su),
     );
+    let (x1m, x0m) = if options.integral {
+        integral::augment(&x1, &x0)
+    } else {
+        (x1.clone(), x0.clone())
+    };
+    let n_design = x0m.nrows();
     let bound = BTreeMap::from([
-        ("X1".to_string(), x1.clone()),
-        ("X0".to_string(), x0.clone()),
+        ("X1".to_string(), x1m),
+        ("X0".to_string(), x0m),
         ("U0".to_string(), u0.clone()),
     ]);
     // DD in the design's units (E picks the current rows 1 and 2 of X1).
@@ -321,8 +344,18 @@ pub fn design(data: &DesignData, options: &DesignOptions) -> Result<DesignOutcom
         None if solved.status().has_solution() => Some("the spec has no `output K`".to_string()),
         _ => None,
     };
-    let k_design = k_output.and_then(|r| r.ok());
-    let k = k_design.map(|kd| {
+    let k_error = k_error.or_else(|| match &k_output {
+        Some(Ok(kd)) if (kd.nrows(), kd.ncols()) != (2, n_design) => Some(format!(
+            "output K is {} x {}, expected 2 x {n_design}",
+            kd.nrows(),
+            kd.ncols()
+        )),
+        _ => None,
+    });
+    let k_design = k_output
+        .and_then(|r| r.ok())
+        .filter(|kd| (kd.nrows(), kd.ncols()) == (2, n_design));
+    let k = k_design.as_ref().map(|kd| {
         let mut k = [[0.0; 3]; 2];
         for (i, row) in k.iter_mut().enumerate() {
             for (j, v) in row.iter_mut().enumerate() {
@@ -330,6 +363,16 @@ pub fn design(data: &DesignData, options: &DesignOptions) -> Result<DesignOutcom
             }
         }
         k
+    });
+    // z is in the units of the currents times seconds.
+    let k_i = k_design.as_ref().filter(|_| options.integral).map(|kd| {
+        let mut ki = [[0.0; integral::INTEGRALS]; 2];
+        for (i, row) in ki.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = su[i] * kd[(i, integral::PLAIN + j)] / sx[j];
+            }
+        }
+        ki
     });
     let lambda = solved.variable("lambda").map(|l| l[(0, 0)]);
     let p_min_eigenvalue = solved
@@ -348,11 +391,15 @@ pub fn design(data: &DesignData, options: &DesignOptions) -> Result<DesignOutcom
     let r_si = true_remainder(&data.x1, &data.x0, &data.u0, &data.a, &data.b);
     let r = Mat::from_fn(r_si.nrows(), r_si.ncols(), |i, j| r_si[(i, j)] / sx[i]);
     remainder.set_true_remainder(&r, &dr)?;
-    let closed_loop_eigenvalues = k.map(|k| {
-        let a: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| data.a.get(i, j)));
-        let b: [[f64; 2]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| data.b.get(i, j)));
-        closed_loop_eigenvalues(&a, &b, &k)
-    });
+    let a: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| data.a.get(i, j)));
+    let b: [[f64; 2]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| data.b.get(i, j)));
+    let closed_loop_eigenvalues = k
+        .filter(|_| !options.integral)
+        .map(|k| closed_loop_eigenvalues(&a, &b, &k));
+    let augmented_eigenvalues = match (k, k_i) {
+        (Some(k), Some(ki)) => integral::closed_loop_eigenvalues(&a, &b, &k, &ki),
+        _ => None,
+    };
     // A solution without a usable K (e.g. P too ill-conditioned to invert)
     // certifies nothing about a controller.
     let lmi_certified = solved.certified() && k.is_some();
@@ -367,10 +414,12 @@ pub fn design(data: &DesignData, options: &DesignOptions) -> Result<DesignOutcom
         not_falsified: lmi_certified && remainder.verdict == Verdict::Consistent,
         check_failures,
         k,
+        k_i,
         lambda,
         p_min_eigenvalue,
         remainder,
         closed_loop_eigenvalues,
+        augmented_eigenvalues,
         units: if options.per_unit.is_some() {
             "per unit".into()
         } else {
@@ -397,12 +446,19 @@ pub fn to_json(o: &DesignOutcome, data: &DesignData) -> serde_json::Value {
         outcome: &'a DesignOutcome,
         xe: [f64; 3],
         ue: [f64; 2],
+        /// The augmented eigenvalues of an integral design, else eig(A + B K).
+        closed_loop_eigenvalues: Option<Vec<[f64; 2]>>,
         verdict: String,
     }
+    let eig = match &o.augmented_eigenvalues {
+        Some(ev) => Some(ev.as_slice()),
+        None => o.closed_loop_eigenvalues.as_ref().map(|e| e.as_slice()),
+    };
     serde_json::to_value(Json {
         outcome: o,
         xe: data.equilibrium.xe,
         ue: data.equilibrium.ue,
+        closed_loop_eigenvalues: eig.map(|e| e.iter().map(|z| [z.re, z.im]).collect()),
         verdict: o.verdict(),
     })
     // Cannot fail: every map key is a string, and serde_json writes a

@@ -96,11 +96,3 @@ pub fn closed_loop_eigenvalues(
     let ev = eig(a + b * k);
     [ev[0], ev[1], ev[2]]
 }
-
-/// Eigenvalues as `[re, im]` pairs (their JSON form), `null` when absent.
-pub fn serialize_eigenvalues<S: serde::Serializer>(
-    ev: &Option<[c64; 3]>,
-    s: S,
-) -> Result<S::Ok, S::Error> {
-    serde::Serialize::serialize(&ev.map(|e| e.map(|z| [z.re, z.im])), s)
-}
