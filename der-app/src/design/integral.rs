@@ -115,17 +115,6 @@ pub fn closed_loop_eigenvalues(
     Some(ev)
 }
 
-/// Complex eigenvalues as `[re, im]` pairs in JSON.
-pub fn serialize_eigenvalues<S: serde::Serializer>(
-    ev: &Option<Vec<c64>>,
-    s: S,
-) -> Result<S::Ok, S::Error> {
-    use serde::Serialize;
-    ev.as_ref()
-        .map(|v| v.iter().map(|e| [e.re, e.im]).collect::<Vec<_>>())
-        .serialize(s)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

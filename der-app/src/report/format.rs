@@ -20,11 +20,6 @@ pub fn integral_gain(k: &crate::design::integral::IntegralGain) -> String {
     format!("[{}, {}]", row(&k[0]), row(&k[1]))
 }
 
-/// Complex eigenvalues (faer's), as [`eigenvalues`] prints them.
-pub fn complex_eigenvalues(ev: &[faer::c64]) -> String {
-    eigenvalues(ev)
-}
-
 /// One eigenvalue: `-17.485` or `-1554.679 - 400.780i`.
 pub fn eigenvalue(z: c64) -> String {
     let (re, im) = (z.re, z.im);
@@ -99,7 +94,7 @@ pub fn design(o: &DesignOutcome) -> String {
         s.push_str(&format!(
             "eig(A_a + B_a [K K_i]), analytic A, B of eq. (13) with the integrators (validation \
              only): {}\n",
-            complex_eigenvalues(e)
+            eigenvalues(e)
         ));
     }
     for r in &o.reductions {

@@ -990,7 +990,7 @@ pub fn integral_gains(
 
 fn eig_text(ev: &Option<Vec<faer::c64>>) -> String {
     ev.as_ref()
-        .map_or_else(|| "-".to_string(), |e| format::complex_eigenvalues(e))
+        .map_or_else(|| "-".to_string(), |e| format::eigenvalues(e))
 }
 
 fn gain_or_none(k: &Option<Gain>) -> String {

@@ -146,7 +146,7 @@ fn eigen_text(cfg: &Config, k: &Gain, k_i: Option<&IntegralGain>) -> Result<Stri
         return Ok(format!(
             "eig(A_a + B_a [K K_i]), analytic A, B of eq. (13) with the integrators at the \
              set-point (validation only): {}",
-            format::complex_eigenvalues(&ev)
+            format::eigenvalues(&ev)
         ));
     }
     let ev = closed_loop_eigenvalues(&a, &b, k);
