@@ -33,6 +33,8 @@ pub struct CheckTolerances {
     pub dual: f64,
     pub gap: f64,
     pub infeasibility: f64,
+    /// How much rigorous verification follows the check ([`crate::verify`]).
+    pub verify: crate::verify::VerifyLevel,
 }
 
 impl Default for CheckTolerances {
@@ -42,6 +44,7 @@ impl Default for CheckTolerances {
             dual: 1e-6,
             gap: 1e-6,
             infeasibility: 1e-6,
+            verify: crate::verify::VerifyLevel::Full,
         }
     }
 }

@@ -232,7 +232,14 @@ pub fn solve_checked(
         .or_else(|| runs.iter().position(|(s, _)| s.status.has_solution()))
         .unwrap_or(0);
     let (result, report) = runs.swap_remove(pick);
-    let verification = crate::verify::verify(source, canonical, &conic, &result, report.certified);
+    let verification = crate::verify::verify_with(
+        source,
+        canonical,
+        &conic,
+        &result,
+        report.certified,
+        tol.verify,
+    );
     timings.verify = verification.seconds;
     Ok(Outcome {
         stats: ConicStats::of(&conic),

@@ -314,8 +314,17 @@ pub fn verification_summary(v: &crate::verify::VerifyReport) -> String {
         v.seconds * 1e3,
         v.data
     );
+    if let Some(n) = &v.nearby {
+        s.push_str(&format!(
+            "  equalities ({} rows) hold exactly at a point x* with |x* - x|_inf <= {:.3e} of the returned x; the other constraints are verified on a box of radius <= {:.3e} around it\n",
+            n.equality_rows, n.max_shift, n.max_radius
+        ));
+    }
     for c in &v.constraints {
         let figure = match (c.slack_lower_bound, c.residual_upper_bound) {
+            (_, Some(r)) if c.at_nearby_point => {
+                format!("exact at x* (residual at x <= {r:.3e})")
+            }
             (_, Some(r)) => format!("residual <= {r:.3e}"),
             (Some(b), None) => format!("slack >= {b:.3e}"),
             (None, None) => "no bound".to_string(),

@@ -166,6 +166,12 @@ struct SolverArgs {
     /// Relative tolerance of the dual and gap checks.
     #[arg(long, default_value_t = CheckTolerances::default().dual)]
     check_tol_dual: f64,
+    /// Rigorous verification after the check: `full` (default; may re-solve
+    /// a perturbed problem when the answer sits on the boundary), `check`
+    /// (rigorous bounds of the answer at hand only, no re-solve) or `none`
+    /// (no verification: nothing is reported verified).
+    #[arg(long, value_name = "LEVEL", default_value = "full")]
+    verify: String,
 }
 
 impl SolverArgs {
@@ -208,7 +214,14 @@ impl SolverArgs {
             merge_method,
             presolve: true,
         };
+        let verify = lmi_dsl::verify::VerifyLevel::parse(&self.verify).ok_or_else(|| {
+            format!(
+                "--verify: expected none, check or full, found `{}`",
+                self.verify
+            )
+        })?;
         let t = CheckTolerances {
+            verify,
             primal: self.check_tol_primal,
             dual: self.check_tol_dual,
             gap: self.check_tol_dual,

@@ -46,6 +46,25 @@ pub fn eval_ball(e: &LinExpr, x: &[f64]) -> (f64, f64) {
     (v, err)
 }
 
+/// [`eval_ball`] at the centre `x` of a box of radii `rad` (empty: a point):
+/// the returned bound also covers every point of the box, by
+/// `|e(y) - e(x)| <= sum_k |a_k| rad_k` (rounded upwards).
+pub fn eval_box(e: &LinExpr, x: &[f64], rad: &[f64]) -> (f64, f64) {
+    let (v, err) = eval_ball(e, x);
+    if rad.is_empty() {
+        return (v, err);
+    }
+    let spread = e.terms.iter().fold(0.0, |s, (&k, &a)| {
+        let r = rad.get(k).copied().unwrap_or(0.0);
+        if r == 0.0 {
+            s
+        } else {
+            add_up(s, mul_up(a.abs(), r))
+        }
+    });
+    (v, add_up(err, spread))
+}
+
 /// `a + b = s + t` exactly (Knuth's TwoSum), barring overflow.
 fn two_sum(a: f64, b: f64) -> (f64, f64) {
     let s = a + b;

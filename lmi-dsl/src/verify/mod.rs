@@ -20,15 +20,25 @@
 //!   reported figure is `t - m`, a proven lower bound of the slack.
 //! * Elementwise `.<=` / `.>=`: the slack of every entry (absent entries are
 //!   exactly 0), bounded below rigorously.
-//! * Equalities: a rigorous upper bound of `max |M_ij(x)|`; an equality is
-//!   verified only when every entry is *exactly* zero at `x` (decided with
-//!   error-free transformations): a residual of 1e-17 is not a proof.
+//! * Equalities: a rigorous upper bound of `max |M_ij(x)|` at `x`. When
+//!   every entry is *exactly* zero at `x` (decided with error-free
+//!   transformations) the equality holds at the point. Otherwise (the usual
+//!   case: an interior-point answer meets `P == X0 * Y` to 1e-10, and no
+//!   binary64 point may meet it exactly) VSDP's approach ([`affine`]): a box
+//!   `[x^ - rad, x^ + rad]` around the minimum-norm correction of `x` onto
+//!   the equalities' affine set is proved to contain an exact solution `x*`
+//!   of *all* equalities (`A A'` proved nonsingular, the correction's error
+//!   bounded rigorously), and every other constraint is verified for every
+//!   point of the box (the evaluation bound grows by `sum_k |a_k| rad_k`).
+//!   Then `x*` is feasible: the *problem* is verified feasible at a point
+//!   within `max_shift` of the returned one (reported, [`NearbyPoint`]), not
+//!   the returned point itself.
 //!
 //! # The optimal value (VSDP's approach)
 //! For a problem `min g(x)` (a maximisation is `min -g`) the enclosure is
 //! `[lower, upper]`:
 //! * `upper`: `g(x)` rounded upwards at a point whose every constraint is
-//!   verified (above);
+//!   verified (above), or its upper bound over the box holding `x*`;
 //! * `lower`: weak duality with a multiplier corrected to satisfy the dual
 //!   equalities exactly ([`dual`]): with the constraints' slacks
 //!   `N_j(x) = N_j0 + sum_k x_k N_jk` in their cones `K_j` and multipliers
@@ -67,7 +77,13 @@
 //! A primal infeasibility certificate is verified by the same machinery with
 //! `g = 0`: a verified lower bound `> 0` of `min 0` over the feasible set
 //! proves it empty (Farkas). Unboundedness certificates are not verified.
+//!
+//! # Levels ([`VerifyLevel`])
+//! `full` (the default) is all of the above; `check` skips the perturbed
+//! re-solves (only the answer at hand is verified: no extra solver run);
+//! `none` skips the verification (nothing is claimed verified).
 
+pub mod affine;
 pub mod dual;
 pub mod eval;
 pub mod psd;
@@ -82,12 +98,56 @@ use crate::compile::ConicProblem;
 use crate::ir::{Constraint, ConstraintKind, LinExpr, Objective, Problem};
 use crate::solve::SolveResult;
 
-use eval::{eval_ball, exactly_zero};
+use eval::{eval_ball, eval_box, exactly_zero};
 use round::{add_up, mul_up, rnd_err, sub_dn};
 
 /// Largest side of a semidefinite constraint verified densely
 /// (the test is `O(n^3)`; big arrow-shaped LMIs are not verified).
 pub const MAX_DENSE_SIDE: usize = 2000;
+
+/// How much verification to do (`lmi --verify`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum VerifyLevel {
+    /// No verification (nothing is claimed verified).
+    None,
+    /// Rigorous checks of the answer at hand, no perturbed re-solve.
+    Check,
+    /// Everything, with the perturbed re-solves when needed.
+    #[default]
+    Full,
+}
+
+impl VerifyLevel {
+    /// `none`, `check` or `full`.
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "none" => Some(VerifyLevel::None),
+            "check" => Some(VerifyLevel::Check),
+            "full" => Some(VerifyLevel::Full),
+            _ => None,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            VerifyLevel::None => "none",
+            VerifyLevel::Check => "check",
+            VerifyLevel::Full => "full",
+        }
+    }
+}
+
+/// The verified nearby point of the equalities ([`affine`]).
+#[derive(Clone, Debug, Serialize)]
+pub struct NearbyPoint {
+    /// Scalar equality rows solved exactly at the nearby point.
+    pub equality_rows: usize,
+    /// An upper bound of `max_k |x*_k - x_k|` (`x` the returned point).
+    pub max_shift: f64,
+    /// The largest radius of the box holding `x*`.
+    pub max_radius: f64,
+}
 
 /// Verification of one source constraint at the returned point.
 #[derive(Clone, Debug, Serialize)]
@@ -96,6 +156,9 @@ pub struct ConstraintVerification {
     pub text: String,
     pub kind: &'static str,
     pub verified: bool,
+    /// Verified at the nearby exact point of the equalities (for every point
+    /// of its box), not at the returned point ([`NearbyPoint`]).
+    pub at_nearby_point: bool,
     /// A proven lower bound of the slack (`lambda_min - m`, `-lambda_max - m`,
     /// least entry slack), when one was proved (`>= 0` when verified).
     pub slack_lower_bound: Option<f64>,
@@ -157,6 +220,10 @@ pub struct VerifyReport {
     pub constraints: Vec<ConstraintVerification>,
     pub enclosure: Option<Enclosure>,
     pub infeasibility: Option<InfeasibilityVerification>,
+    /// When the equalities are verified at a nearby exact point.
+    pub nearby: Option<NearbyPoint>,
+    /// The level asked for.
+    pub level: VerifyLevel,
     /// One line per reason the answer is not verified.
     pub failures: Vec<String>,
     /// Wall time of the verification, seconds.
@@ -171,11 +238,25 @@ pub const DATA_NOTE: &str =
 
 /// Verifies one constraint at `x` (see the module doc).
 pub fn verify_constraint(index: usize, c: &Constraint, x: &[f64]) -> ConstraintVerification {
+    verify_constraint_on(index, c, x, &[])
+}
+
+/// Verifies one constraint for every point of the box `x +- rad` (`rad`
+/// empty: at the point `x`). Equalities are decided at the point `x` only
+/// (exactly zero or not); a box holding an exact solution is
+/// [`affine::project`]'s business.
+pub fn verify_constraint_on(
+    index: usize,
+    c: &Constraint,
+    x: &[f64],
+    rad: &[f64],
+) -> ConstraintVerification {
     let mut v = ConstraintVerification {
         index,
         text: c.origin.text.clone(),
         kind: c.kind.label(),
         verified: false,
+        at_nearby_point: false,
         slack_lower_bound: None,
         residual_upper_bound: None,
         evaluation_error: 0.0,
@@ -219,7 +300,7 @@ pub fn verify_constraint(index: usize, c: &Constraint, x: &[f64]) -> ConstraintV
             for j in 0..cols {
                 for i in 0..rows {
                     let e = c.expr.get(i, j).unwrap_or(&zero);
-                    let (val, r) = eval_ball(e, x);
+                    let (val, r) = eval_box(e, x, rad);
                     err = err.max(r);
                     let s = sub_dn(sub_dn(sigma * val, r), c.margin);
                     // NaN-safe minimum: a NaN slack makes the bound NaN.
@@ -252,8 +333,8 @@ pub fn verify_constraint(index: usize, c: &Constraint, x: &[f64]) -> ConstraintV
             } else {
                 1.0
             };
-            let (a, rad) = sym_ball(&c.expr, x, sigma);
-            let rho = psd::spectral_bound(&rad);
+            let (a, erad) = sym_ball(&c.expr, x, rad, sigma);
+            let rho = psd::spectral_bound(&erad);
             v.evaluation_error = rho;
             match psd::verified_min_eig(&a, rho, c.margin) {
                 Some(t) => {
@@ -279,7 +360,7 @@ pub fn verify_constraint(index: usize, c: &Constraint, x: &[f64]) -> ConstraintV
 }
 
 /// `sigma` times the symmetric part of `m(x)` and entrywise error bounds.
-fn sym_ball(m: &crate::ir::AffineMat, x: &[f64], sigma: f64) -> (Mat<f64>, Mat<f64>) {
+fn sym_ball(m: &crate::ir::AffineMat, x: &[f64], xrad: &[f64], sigma: f64) -> (Mat<f64>, Mat<f64>) {
     let n = m.rows();
     let mut a = Mat::<f64>::zeros(n, n);
     let mut r = Mat::<f64>::zeros(n, n);
@@ -287,7 +368,7 @@ fn sym_ball(m: &crate::ir::AffineMat, x: &[f64], sigma: f64) -> (Mat<f64>, Mat<f
     for j in 0..n {
         for i in 0..=j {
             let eij = m.get(i, j).unwrap_or(&zero);
-            let (vij, rij) = eval_ball(eij, x);
+            let (vij, rij) = eval_box(eij, x, xrad);
             let (val, rad) = if i == j {
                 (vij, rij)
             } else {
@@ -295,7 +376,7 @@ fn sym_ball(m: &crate::ir::AffineMat, x: &[f64], sigma: f64) -> (Mat<f64>, Mat<f
                 if eji == eij {
                     (vij, rij)
                 } else {
-                    let (vji, rji) = eval_ball(eji, x);
+                    let (vji, rji) = eval_box(eji, x, xrad);
                     let mid = 0.5 * (vij + vji);
                     (
                         mid,
@@ -322,15 +403,117 @@ fn minimised(obj: &Objective) -> (LinExpr, bool) {
     }
 }
 
-/// Verifies the answer `res` of `conic` (compiled from `canonical`) against
-/// the user's `source` problem; `certified` is the a-posteriori check's
-/// verdict (a prerequisite of *verified*). Never panics; trouble is a note.
+/// The verification of a point: every constraint, at the point itself or
+/// (equalities not exactly met) on the box holding an exact solution of the
+/// equalities near it.
+#[derive(Clone, Debug)]
+pub struct PointProof {
+    pub constraints: Vec<ConstraintVerification>,
+    pub feasible: bool,
+    /// The box the other constraints were verified on (radius empty: the
+    /// point itself).
+    pub center: Vec<f64>,
+    pub radius: Vec<f64>,
+    pub nearby: Option<NearbyPoint>,
+}
+
+impl PointProof {
+    /// A rigorous upper bound of `g` over the point (or box), when finite.
+    pub fn upper_bound(&self, g: &LinExpr) -> Option<f64> {
+        let (v, e) = eval_box(g, &self.center, &self.radius);
+        let ub = add_up(v, e);
+        ub.is_finite().then_some(ub)
+    }
+}
+
+/// Verifies every constraint of `source` at `x` and, when only equalities
+/// fail there, on the box of [`affine::project`] (see the module doc).
+pub fn verify_point(source: &Problem, x: &[f64]) -> PointProof {
+    let at_point: Vec<ConstraintVerification> = source
+        .constraints
+        .iter()
+        .enumerate()
+        .map(|(i, c)| verify_constraint(i, c, x))
+        .collect();
+    let mut proof = PointProof {
+        feasible: at_point.iter().all(|c| c.verified),
+        constraints: at_point,
+        center: x.to_vec(),
+        radius: Vec::new(),
+        nearby: None,
+    };
+    let is_eq = |i: usize| source.constraints[i].kind == ConstraintKind::Eq;
+    if proof.feasible
+        || !proof
+            .constraints
+            .iter()
+            .any(|c| !c.verified && is_eq(c.index))
+    {
+        return proof;
+    }
+    let bx = match affine::project(source, x) {
+        Ok(b) => b,
+        Err(e) => {
+            for c in proof.constraints.iter_mut().filter(|c| !c.verified) {
+                if is_eq(c.index) {
+                    c.note.push_str(&format!("; no nearby exact point: {e}"));
+                }
+            }
+            return proof;
+        }
+    };
+    let constraints: Vec<ConstraintVerification> = source
+        .constraints
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            if c.kind == ConstraintKind::Eq {
+                let mut v = proof.constraints[i].clone();
+                v.verified = true;
+                v.at_nearby_point = true;
+                v.note.clear();
+                v
+            } else {
+                let mut v = verify_constraint_on(i, c, &bx.center, &bx.radius);
+                v.at_nearby_point = true;
+                v
+            }
+        })
+        .collect();
+    PointProof {
+        feasible: constraints.iter().all(|c| c.verified),
+        constraints,
+        nearby: Some(NearbyPoint {
+            equality_rows: bx.rows,
+            max_shift: bx.max_shift,
+            max_radius: bx.radius.iter().fold(0.0, |a: f64, &r| a.max(r)),
+        }),
+        center: bx.center,
+        radius: bx.radius,
+    }
+}
+
+/// [`verify_with`] at the default level ([`VerifyLevel::Full`]).
 pub fn verify(
     source: &Problem,
     canonical: &Problem,
     conic: &ConicProblem,
     res: &SolveResult,
     certified: bool,
+) -> VerifyReport {
+    verify_with(source, canonical, conic, res, certified, VerifyLevel::Full)
+}
+
+/// Verifies the answer `res` of `conic` (compiled from `canonical`) against
+/// the user's `source` problem; `certified` is the a-posteriori check's
+/// verdict (a prerequisite of *verified*). Never panics; trouble is a note.
+pub fn verify_with(
+    source: &Problem,
+    canonical: &Problem,
+    conic: &ConicProblem,
+    res: &SolveResult,
+    certified: bool,
+    level: VerifyLevel,
 ) -> VerifyReport {
     let t0 = Instant::now();
     let mut rep = VerifyReport {
@@ -339,22 +522,26 @@ pub fn verify(
         constraints: Vec::new(),
         enclosure: None,
         infeasibility: None,
+        nearby: None,
+        level,
         failures: Vec::new(),
         seconds: 0.0,
         data: DATA_NOTE,
     };
+    if level == VerifyLevel::None {
+        rep.failures
+            .push("verification switched off (--verify none)".into());
+        return rep;
+    }
     if !certified {
         rep.failures
             .push("not certified: verification needs the check to pass first".into());
     }
     if res.status.has_solution() {
-        rep.constraints = source
-            .constraints
-            .iter()
-            .enumerate()
-            .map(|(i, c)| verify_constraint(i, c, &res.x))
-            .collect();
-        rep.feasibility_verified = rep.constraints.iter().all(|c| c.verified);
+        let point = verify_point(source, &res.x);
+        rep.constraints = point.constraints.clone();
+        rep.nearby = point.nearby.clone();
+        rep.feasibility_verified = point.feasible;
         for c in rep.constraints.iter().filter(|c| !c.verified) {
             rep.failures.push(format!(
                 "constraint {} `{}`: {}",
@@ -364,7 +551,12 @@ pub fn verify(
             ));
         }
         if !matches!(source.objective, Objective::Feasibility) {
-            let enc = enclosure(source, canonical, conic, res, rep.feasibility_verified);
+            let resolves = if level == VerifyLevel::Full {
+                &PERTURB[..]
+            } else {
+                &[]
+            };
+            let enc = enclosure(source, canonical, conic, res, &point, resolves);
             if let Some(n) = &enc.lower_note {
                 rep.failures.push(format!("lower bound: {n}"));
             }
@@ -424,18 +616,16 @@ fn enclosure(
     canonical: &Problem,
     conic: &ConicProblem,
     res: &SolveResult,
-    feasible: bool,
+    point: &PointProof,
+    resolves: &[f64],
 ) -> Enclosure {
     let (g_src, max_src) = minimised(&source.objective);
-    // Primal side: min g <= g(x) at a verified point.
-    let primal = if feasible {
-        let (v, e) = eval_ball(&g_src, &res.x);
-        let ub = add_up(v, e);
-        if ub.is_finite() {
-            Ok(ub)
-        } else {
-            Err("objective at the point is not finite".to_string())
-        }
+    // Primal side: min g <= g(x) at a verified point (or over the box
+    // holding the exact point of the equalities).
+    let primal = if point.feasible {
+        point
+            .upper_bound(&g_src)
+            .ok_or_else(|| "objective at the point is not finite".to_string())
     } else {
         Err("the point is not verified feasible".to_string())
     };
@@ -443,7 +633,7 @@ fn enclosure(
     let mut dual = dual_with_shifts(canonical, conic, res, &g_can, &[1e-12, 1e-10, 1e-8]);
     let mut primal = primal;
     let mut perturbed = Vec::new();
-    for rel in PERTURB {
+    for &rel in resolves {
         if primal.is_ok() && dual.is_ok() {
             break;
         }
@@ -468,24 +658,16 @@ fn enclosure(
             }
         } else {
             if primal.is_err() {
-                let ok = source
-                    .constraints
-                    .iter()
-                    .enumerate()
-                    .all(|(i, c)| verify_constraint(i, c, &pres.x).verified);
-                if !ok {
+                let pp = verify_point(source, &pres.x);
+                if !pp.feasible {
                     if let Err(p) = &mut primal {
                         p.push_str(&format!(
                             "; nor is the point of the re-solve perturbed by {rel:.0e}"
                         ));
                     }
-                } else {
-                    let (v, e) = eval_ball(&g_src, &pres.x);
-                    let ub = add_up(v, e);
-                    if ub.is_finite() {
-                        primal = Ok(ub);
-                        used = true;
-                    }
+                } else if let Some(ub) = pp.upper_bound(&g_src) {
+                    primal = Ok(ub);
+                    used = true;
                 }
             }
             if dual.is_err() {
@@ -511,6 +693,13 @@ fn enclosure(
             used,
             relative: rel,
         });
+    }
+    if resolves.is_empty() {
+        for side in [&mut primal, &mut dual] {
+            if let Err(e) = side {
+                e.push_str(" (no perturbed re-solve at --verify check)");
+            }
+        }
     }
     // Back to the user's sense: maximize e = -min(-e).
     let (lo, hi) = if max_src {
