@@ -21,7 +21,8 @@ use lmi_dsl::{errln, out, outln};
 #[command(
     name = "lmi",
     version,
-    about = "Linear matrix inequalities: compile to Clarabel, solve, check",
+    about = "Linear matrix inequalities: compile to Clarabel, solve, check, verify",
+    long_about = "Linear matrix inequalities: compile to Clarabel, solve, check the answer, and verify it with rigorous floating-point bounds (VSDP's methods). Verification is on by default; `--verify check` (solve, sdpa, sdpa-table) skips its perturbed re-solves, `--verify none` skips it altogether (nothing is then reported verified).",
     after_help = report::EXIT_CODES_HELP
 )]
 struct Cli {

@@ -381,6 +381,12 @@ fn collect_slots<'a>(
                     .constraints
                     .get(ci)
                     .ok_or_else(|| "a block of an unknown constraint".to_string())?;
+                if side > super::MAX_DENSE_SIDE {
+                    return Err(format!(
+                        "not verified: a multiplier block too large (n = {side} > {})",
+                        super::MAX_DENSE_SIDE
+                    ));
+                }
                 if !c.kind.is_psd() || c.expr.rows() != side || psd_seen.insert(ci, ()).is_some() {
                     return Err(format!(
                         "constraint {} is compiled in parts (a big LMI split into blocks): no dual bound",

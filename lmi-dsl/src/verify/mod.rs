@@ -76,7 +76,9 @@
 //! # Infeasibility
 //! A primal infeasibility certificate is verified by the same machinery with
 //! `g = 0`: a verified lower bound `> 0` of `min 0` over the feasible set
-//! proves it empty (Farkas). Unboundedness certificates are not verified.
+//! proves it empty (Farkas). An unboundedness certificate (an improving
+//! ray) is verified by [`verify_ray`]: the ray in the recession cone of every
+//! constraint and the objective proved to decrease along it.
 //!
 //! # Levels ([`VerifyLevel`])
 //! `full` (the default) is all of the above; `check` skips the perturbed
@@ -324,7 +326,7 @@ pub fn verify_constraint_on(
         ConstraintKind::PsdLe | ConstraintKind::PsdGe => {
             if rows > MAX_DENSE_SIDE {
                 v.note = format!(
-                    "side {rows} above {MAX_DENSE_SIDE}: not verified (no structured verification yet)"
+                    "not verified: too large (n = {rows} > {MAX_DENSE_SIDE}; no structured verification yet)"
                 );
                 return v;
             }
@@ -593,14 +595,12 @@ pub fn verify_with(
         }
         rep.infeasibility = Some(iv);
     } else if res.status.is_dual_infeasible() {
-        rep.failures
-            .push("certificates of unboundedness are not verified (not implemented)".into());
-        rep.infeasibility = Some(InfeasibilityVerification {
-            claim: "dual_infeasible",
-            verified: false,
-            bound: None,
-            note: "not implemented".into(),
-        });
+        let iv = verify_ray(canonical, &res.x);
+        if !iv.verified {
+            rep.failures
+                .push(format!("unboundedness certificate: {}", iv.note));
+        }
+        rep.infeasibility = Some(iv);
     } else {
         rep.failures
             .push(format!("solver status {}: nothing to verify", res.status));
@@ -608,6 +608,72 @@ pub fn verify_with(
     rep.verified = rep.failures.is_empty();
     rep.seconds = t0.elapsed().as_secs_f64();
     rep
+}
+
+/// Verifies an improving ray `d` (the solver's certificate of dual
+/// infeasibility) of `problem`: every constraint's homogeneous part
+/// `sum_k d_k N_jk` in its cone (equalities: exactly zero at a nearby exact
+/// `d*`, [`affine`]; margins do not enter the recession cone) and a proven
+/// `g(d) < 0` for the minimised objective's linear part. Then the dual is
+/// infeasible (for dual multipliers `Y_j` in the dual cones with
+/// `g_k = sum_j <N_jk, Y_j>`, `g(d) = sum_j <N_j(d), Y_j> >= 0`), and the
+/// problem is unbounded below whenever it is feasible: `x + t d` stays
+/// feasible and `g` decreases without bound. The bound reported is the proven
+/// upper bound of `g(d)` (`< 0` verifies).
+pub fn verify_ray(problem: &Problem, x: &[f64]) -> InfeasibilityVerification {
+    let n = problem.num_unknowns().min(x.len());
+    let d = &x[..n];
+    let fail = |note: String, bound: Option<f64>| InfeasibilityVerification {
+        claim: "dual_infeasible",
+        verified: false,
+        bound,
+        note,
+    };
+    if matches!(problem.objective, Objective::Feasibility) {
+        return fail("a feasibility problem has no improving ray".into(), None);
+    }
+    let mut h = problem.clone();
+    for c in &mut h.constraints {
+        c.margin = 0.0;
+        let entries: Vec<((usize, usize), LinExpr)> =
+            c.expr.iter().map(|(&ij, e)| (ij, e.clone())).collect();
+        for ((i, j), mut e) in entries {
+            e.constant = 0.0;
+            c.expr.set(i, j, e);
+        }
+    }
+    let (mut g, _) = minimised(&problem.objective);
+    g.constant = 0.0;
+    let pp = verify_point(&h, d);
+    if !pp.feasible {
+        let why: Vec<String> = pp
+            .constraints
+            .iter()
+            .filter(|c| !c.verified)
+            .map(|c| format!("constraint {} `{}`: {}", c.index + 1, c.text, c.note))
+            .collect();
+        return fail(
+            format!(
+                "the ray is not verified in the recession cone ({})",
+                why.join("; ")
+            ),
+            None,
+        );
+    }
+    match pp.upper_bound(&g) {
+        Some(ub) if ub < 0.0 => InfeasibilityVerification {
+            claim: "dual_infeasible",
+            verified: true,
+            bound: Some(ub),
+            note: "an improving ray: the dual is infeasible, the problem unbounded if feasible"
+                .into(),
+        },
+        Some(ub) => fail(
+            format!("the objective along the ray is not proved negative (<= {ub:.3e})"),
+            Some(ub),
+        ),
+        None => fail("the objective along the ray is not finite".into(), None),
+    }
 }
 
 /// The enclosure of the optimal value of the user's objective.
