@@ -34,7 +34,7 @@ pub struct CheckTolerances {
     pub gap: f64,
     pub infeasibility: f64,
     /// How much rigorous verification follows the check ([`crate::verify`]).
-    pub verify: crate::verify::VerifyLevel,
+    pub verify: VerifyLevel,
 }
 
 impl Default for CheckTolerances {
@@ -44,7 +44,40 @@ impl Default for CheckTolerances {
             dual: 1e-6,
             gap: 1e-6,
             infeasibility: 1e-6,
-            verify: crate::verify::VerifyLevel::Full,
+            verify: VerifyLevel::Full,
+        }
+    }
+}
+
+/// How much verification to do (`lmi --verify`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum VerifyLevel {
+    /// No verification (nothing is claimed verified).
+    None,
+    /// Rigorous checks of the answer at hand, no perturbed re-solve.
+    Check,
+    /// Everything, with the perturbed re-solves when needed.
+    #[default]
+    Full,
+}
+
+impl VerifyLevel {
+    /// `none`, `check` or `full`.
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "none" => Some(VerifyLevel::None),
+            "check" => Some(VerifyLevel::Check),
+            "full" => Some(VerifyLevel::Full),
+            _ => None,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            VerifyLevel::None => "none",
+            VerifyLevel::Check => "check",
+            VerifyLevel::Full => "full",
         }
     }
 }

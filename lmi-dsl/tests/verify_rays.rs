@@ -1,6 +1,9 @@
 //! Verified unboundedness certificates ([`lmi_dsl::verify::verify_ray`]): an
 //! improving ray is accepted when it is one and refused when it is not.
 
+#[path = "support/visible.rs"]
+mod visible;
+
 use lmi_dsl::check::CheckTolerances;
 use lmi_dsl::ir::{AffineMat, ConstraintKind, LinExpr, Objective, Origin, Problem, VarKind};
 use lmi_dsl::pipeline::solve_checked;
@@ -102,5 +105,38 @@ fn an_unbounded_problem_has_a_verified_ray() {
     if out.report.certified {
         assert!(i.verified, "{}", i.note);
         assert!(out.verification.verified, "{:?}", out.verification.failures);
+    }
+}
+
+/// SDPLIB's dual-infeasible infd1 and infd2: the solver's ray is verified
+/// (VSDP 2012 verifies neither). Skipped with a line when the folder is
+/// absent (a failure under CI).
+#[test]
+fn sdplib_infd_rays_are_verified() {
+    let Some(dir) = visible::sdplib_dir("sdplib_infd_rays_are_verified") else {
+        return;
+    };
+    for name in ["infd1", "infd2"] {
+        let p = lmi_dsl::sdpa::read_file(&dir.join(format!("{name}.dat-s"))).expect("reads");
+        let out = solve_checked(
+            &p,
+            &p,
+            &SolverSettings::default(),
+            &CheckTolerances::default(),
+            true,
+        )
+        .expect("compiles");
+        assert!(
+            out.status().is_dual_infeasible(),
+            "{name}: {}",
+            out.status()
+        );
+        let i = out.verification.infeasibility.as_ref().expect("ray");
+        assert!(i.verified, "{name}: {}", i.note);
+        assert!(
+            out.verification.verified,
+            "{name}: {:?}",
+            out.verification.failures
+        );
     }
 }

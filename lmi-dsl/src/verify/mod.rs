@@ -107,38 +107,9 @@ use round::{add_up, mul_up, rnd_err, sub_dn};
 /// (the test is `O(n^3)`; big arrow-shaped LMIs are not verified).
 pub const MAX_DENSE_SIDE: usize = 2000;
 
-/// How much verification to do (`lmi --verify`).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum VerifyLevel {
-    /// No verification (nothing is claimed verified).
-    None,
-    /// Rigorous checks of the answer at hand, no perturbed re-solve.
-    Check,
-    /// Everything, with the perturbed re-solves when needed.
-    #[default]
-    Full,
-}
-
-impl VerifyLevel {
-    /// `none`, `check` or `full`.
-    pub fn parse(s: &str) -> Option<Self> {
-        match s {
-            "none" => Some(VerifyLevel::None),
-            "check" => Some(VerifyLevel::Check),
-            "full" => Some(VerifyLevel::Full),
-            _ => None,
-        }
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            VerifyLevel::None => "none",
-            VerifyLevel::Check => "check",
-            VerifyLevel::Full => "full",
-        }
-    }
-}
+/// How much verification to do (`lmi --verify`); it lives with the check's
+/// settings ([`crate::check::CheckTolerances::verify`]).
+pub use crate::check::VerifyLevel;
 
 /// The verified nearby point of the equalities ([`affine`]).
 #[derive(Clone, Debug, Serialize)]
