@@ -233,7 +233,14 @@ pub fn solve_checked(
         .unwrap_or(0);
     let (result, report) = runs.swap_remove(pick);
     let verification = if conic.tail_cones.is_empty() {
-        crate::verify::verify(source, canonical, &conic, &result, report.certified)
+        crate::verify::verify_with(
+            source,
+            canonical,
+            &conic,
+            &result,
+            report.certified,
+            tol.verify,
+        )
     } else {
         // The rigorous verification covers semidefinite, nonnegative and
         // zero cones only.
@@ -243,6 +250,8 @@ pub fn solve_checked(
             constraints: Vec::new(),
             enclosure: None,
             infeasibility: None,
+            nearby: None,
+            level: tol.verify,
             failures: vec![
                 "second-order and exponential cones are not covered by the rigorous verification (the check covers them)".into(),
             ],

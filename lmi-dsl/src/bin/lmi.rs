@@ -21,7 +21,8 @@ use lmi_dsl::{errln, out, outln};
 #[command(
     name = "lmi",
     version,
-    about = "Linear matrix inequalities: compile to Clarabel, solve, check",
+    about = "Linear matrix inequalities: compile to Clarabel, solve, check, verify",
+    long_about = "Linear matrix inequalities: compile to Clarabel, solve, check the answer, and verify it with rigorous floating-point bounds (VSDP's methods). Verification is on by default; `--verify check` (solve, sdpa, sdpa-table) skips its perturbed re-solves, `--verify none` skips it altogether (nothing is then reported verified).",
     after_help = report::EXIT_CODES_HELP
 )]
 struct Cli {
@@ -170,6 +171,12 @@ struct SolverArgs {
     /// Relative tolerance of the dual and gap checks.
     #[arg(long, default_value_t = CheckTolerances::default().dual)]
     check_tol_dual: f64,
+    /// Rigorous verification after the check: `full` (default; may re-solve
+    /// a perturbed problem when the answer sits on the boundary), `check`
+    /// (rigorous bounds of the answer at hand only, no re-solve) or `none`
+    /// (no verification: nothing is reported verified).
+    #[arg(long, value_name = "LEVEL", default_value = "full")]
+    verify: String,
 }
 
 impl SolverArgs {
@@ -212,7 +219,14 @@ impl SolverArgs {
             merge_method,
             presolve: true,
         };
+        let verify = lmi_dsl::verify::VerifyLevel::parse(&self.verify).ok_or_else(|| {
+            format!(
+                "--verify: expected none, check or full, found `{}`",
+                self.verify
+            )
+        })?;
         let t = CheckTolerances {
+            verify,
             primal: self.check_tol_primal,
             dual: self.check_tol_dual,
             gap: self.check_tol_dual,

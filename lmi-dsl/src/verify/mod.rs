@@ -20,15 +20,25 @@
 //!   reported figure is `t - m`, a proven lower bound of the slack.
 //! * Elementwise `.<=` / `.>=`: the slack of every entry (absent entries are
 //!   exactly 0), bounded below rigorously.
-//! * Equalities: a rigorous upper bound of `max |M_ij(x)|`; an equality is
-//!   verified only when every entry is *exactly* zero at `x` (decided with
-//!   error-free transformations): a residual of 1e-17 is not a proof.
+//! * Equalities: a rigorous upper bound of `max |M_ij(x)|` at `x`. When
+//!   every entry is *exactly* zero at `x` (decided with error-free
+//!   transformations) the equality holds at the point. Otherwise (the usual
+//!   case: an interior-point answer meets `P == X0 * Y` to 1e-10, and no
+//!   binary64 point may meet it exactly) VSDP's approach ([`affine`]): a box
+//!   `[x^ - rad, x^ + rad]` around the minimum-norm correction of `x` onto
+//!   the equalities' affine set is proved to contain an exact solution `x*`
+//!   of *all* equalities (`A A'` proved nonsingular, the correction's error
+//!   bounded rigorously), and every other constraint is verified for every
+//!   point of the box (the evaluation bound grows by `sum_k |a_k| rad_k`).
+//!   Then `x*` is feasible: the *problem* is verified feasible at a point
+//!   within `max_shift` of the returned one (reported, [`NearbyPoint`]), not
+//!   the returned point itself.
 //!
 //! # The optimal value (VSDP's approach)
 //! For a problem `min g(x)` (a maximisation is `min -g`) the enclosure is
 //! `[lower, upper]`:
 //! * `upper`: `g(x)` rounded upwards at a point whose every constraint is
-//!   verified (above);
+//!   verified (above), or its upper bound over the box holding `x*`;
 //! * `lower`: weak duality with a multiplier corrected to satisfy the dual
 //!   equalities exactly ([`dual`]): with the constraints' slacks
 //!   `N_j(x) = N_j0 + sum_k x_k N_jk` in their cones `K_j` and multipliers
@@ -66,8 +76,16 @@
 //! # Infeasibility
 //! A primal infeasibility certificate is verified by the same machinery with
 //! `g = 0`: a verified lower bound `> 0` of `min 0` over the feasible set
-//! proves it empty (Farkas). Unboundedness certificates are not verified.
+//! proves it empty (Farkas). An unboundedness certificate (an improving
+//! ray) is verified by [`verify_ray`]: the ray in the recession cone of every
+//! constraint and the objective proved to decrease along it.
+//!
+//! # Levels ([`VerifyLevel`])
+//! `full` (the default) is all of the above; `check` skips the perturbed
+//! re-solves (only the answer at hand is verified: no extra solver run);
+//! `none` skips the verification (nothing is claimed verified).
 
+pub mod affine;
 pub mod dual;
 pub mod eval;
 pub mod psd;
@@ -82,12 +100,27 @@ use crate::compile::ConicProblem;
 use crate::ir::{Constraint, ConstraintKind, LinExpr, Objective, Problem};
 use crate::solve::SolveResult;
 
-use eval::{eval_ball, exactly_zero};
+use eval::{eval_ball, eval_box, exactly_zero};
 use round::{add_up, mul_up, rnd_err, sub_dn};
 
 /// Largest side of a semidefinite constraint verified densely
 /// (the test is `O(n^3)`; big arrow-shaped LMIs are not verified).
 pub const MAX_DENSE_SIDE: usize = 2000;
+
+/// How much verification to do (`lmi --verify`); it lives with the check's
+/// settings ([`crate::check::CheckTolerances::verify`]).
+pub use crate::check::VerifyLevel;
+
+/// The verified nearby point of the equalities ([`affine`]).
+#[derive(Clone, Debug, Serialize)]
+pub struct NearbyPoint {
+    /// Scalar equality rows solved exactly at the nearby point.
+    pub equality_rows: usize,
+    /// An upper bound of `max_k |x*_k - x_k|` (`x` the returned point).
+    pub max_shift: f64,
+    /// The largest radius of the box holding `x*`.
+    pub max_radius: f64,
+}
 
 /// Verification of one source constraint at the returned point.
 #[derive(Clone, Debug, Serialize)]
@@ -96,6 +129,9 @@ pub struct ConstraintVerification {
     pub text: String,
     pub kind: &'static str,
     pub verified: bool,
+    /// Verified at the nearby exact point of the equalities (for every point
+    /// of its box), not at the returned point ([`NearbyPoint`]).
+    pub at_nearby_point: bool,
     /// A proven lower bound of the slack (`lambda_min - m`, `-lambda_max - m`,
     /// least entry slack), when one was proved (`>= 0` when verified).
     pub slack_lower_bound: Option<f64>,
@@ -157,6 +193,10 @@ pub struct VerifyReport {
     pub constraints: Vec<ConstraintVerification>,
     pub enclosure: Option<Enclosure>,
     pub infeasibility: Option<InfeasibilityVerification>,
+    /// When the equalities are verified at a nearby exact point.
+    pub nearby: Option<NearbyPoint>,
+    /// The level asked for.
+    pub level: VerifyLevel,
     /// One line per reason the answer is not verified.
     pub failures: Vec<String>,
     /// Wall time of the verification, seconds.
@@ -171,11 +211,25 @@ pub const DATA_NOTE: &str =
 
 /// Verifies one constraint at `x` (see the module doc).
 pub fn verify_constraint(index: usize, c: &Constraint, x: &[f64]) -> ConstraintVerification {
+    verify_constraint_on(index, c, x, &[])
+}
+
+/// Verifies one constraint for every point of the box `x +- rad` (`rad`
+/// empty: at the point `x`). Equalities are decided at the point `x` only
+/// (exactly zero or not); a box holding an exact solution is
+/// [`affine::project`]'s business.
+pub fn verify_constraint_on(
+    index: usize,
+    c: &Constraint,
+    x: &[f64],
+    rad: &[f64],
+) -> ConstraintVerification {
     let mut v = ConstraintVerification {
         index,
         text: c.origin.text.clone(),
         kind: c.kind.label(),
         verified: false,
+        at_nearby_point: false,
         slack_lower_bound: None,
         residual_upper_bound: None,
         evaluation_error: 0.0,
@@ -219,7 +273,7 @@ pub fn verify_constraint(index: usize, c: &Constraint, x: &[f64]) -> ConstraintV
             for j in 0..cols {
                 for i in 0..rows {
                     let e = c.expr.get(i, j).unwrap_or(&zero);
-                    let (val, r) = eval_ball(e, x);
+                    let (val, r) = eval_box(e, x, rad);
                     err = err.max(r);
                     let s = sub_dn(sub_dn(sigma * val, r), c.margin);
                     // NaN-safe minimum: a NaN slack makes the bound NaN.
@@ -243,7 +297,7 @@ pub fn verify_constraint(index: usize, c: &Constraint, x: &[f64]) -> ConstraintV
         ConstraintKind::PsdLe | ConstraintKind::PsdGe => {
             if rows > MAX_DENSE_SIDE {
                 v.note = format!(
-                    "side {rows} above {MAX_DENSE_SIDE}: not verified (no structured verification yet)"
+                    "not verified: too large (n = {rows} > {MAX_DENSE_SIDE}; no structured verification yet)"
                 );
                 return v;
             }
@@ -252,8 +306,8 @@ pub fn verify_constraint(index: usize, c: &Constraint, x: &[f64]) -> ConstraintV
             } else {
                 1.0
             };
-            let (a, rad) = sym_ball(&c.expr, x, sigma);
-            let rho = psd::spectral_bound(&rad);
+            let (a, erad) = sym_ball(&c.expr, x, rad, sigma);
+            let rho = psd::spectral_bound(&erad);
             v.evaluation_error = rho;
             match psd::verified_min_eig(&a, rho, c.margin) {
                 Some(t) => {
@@ -279,7 +333,7 @@ pub fn verify_constraint(index: usize, c: &Constraint, x: &[f64]) -> ConstraintV
 }
 
 /// `sigma` times the symmetric part of `m(x)` and entrywise error bounds.
-fn sym_ball(m: &crate::ir::AffineMat, x: &[f64], sigma: f64) -> (Mat<f64>, Mat<f64>) {
+fn sym_ball(m: &crate::ir::AffineMat, x: &[f64], xrad: &[f64], sigma: f64) -> (Mat<f64>, Mat<f64>) {
     let n = m.rows();
     let mut a = Mat::<f64>::zeros(n, n);
     let mut r = Mat::<f64>::zeros(n, n);
@@ -287,7 +341,7 @@ fn sym_ball(m: &crate::ir::AffineMat, x: &[f64], sigma: f64) -> (Mat<f64>, Mat<f
     for j in 0..n {
         for i in 0..=j {
             let eij = m.get(i, j).unwrap_or(&zero);
-            let (vij, rij) = eval_ball(eij, x);
+            let (vij, rij) = eval_box(eij, x, xrad);
             let (val, rad) = if i == j {
                 (vij, rij)
             } else {
@@ -295,7 +349,7 @@ fn sym_ball(m: &crate::ir::AffineMat, x: &[f64], sigma: f64) -> (Mat<f64>, Mat<f
                 if eji == eij {
                     (vij, rij)
                 } else {
-                    let (vji, rji) = eval_ball(eji, x);
+                    let (vji, rji) = eval_box(eji, x, xrad);
                     let mid = 0.5 * (vij + vji);
                     (
                         mid,
@@ -322,15 +376,117 @@ fn minimised(obj: &Objective) -> (LinExpr, bool) {
     }
 }
 
-/// Verifies the answer `res` of `conic` (compiled from `canonical`) against
-/// the user's `source` problem; `certified` is the a-posteriori check's
-/// verdict (a prerequisite of *verified*). Never panics; trouble is a note.
+/// The verification of a point: every constraint, at the point itself or
+/// (equalities not exactly met) on the box holding an exact solution of the
+/// equalities near it.
+#[derive(Clone, Debug)]
+pub struct PointProof {
+    pub constraints: Vec<ConstraintVerification>,
+    pub feasible: bool,
+    /// The box the other constraints were verified on (radius empty: the
+    /// point itself).
+    pub center: Vec<f64>,
+    pub radius: Vec<f64>,
+    pub nearby: Option<NearbyPoint>,
+}
+
+impl PointProof {
+    /// A rigorous upper bound of `g` over the point (or box), when finite.
+    pub fn upper_bound(&self, g: &LinExpr) -> Option<f64> {
+        let (v, e) = eval_box(g, &self.center, &self.radius);
+        let ub = add_up(v, e);
+        ub.is_finite().then_some(ub)
+    }
+}
+
+/// Verifies every constraint of `source` at `x` and, when only equalities
+/// fail there, on the box of [`affine::project`] (see the module doc).
+pub fn verify_point(source: &Problem, x: &[f64]) -> PointProof {
+    let at_point: Vec<ConstraintVerification> = source
+        .constraints
+        .iter()
+        .enumerate()
+        .map(|(i, c)| verify_constraint(i, c, x))
+        .collect();
+    let mut proof = PointProof {
+        feasible: at_point.iter().all(|c| c.verified),
+        constraints: at_point,
+        center: x.to_vec(),
+        radius: Vec::new(),
+        nearby: None,
+    };
+    let is_eq = |i: usize| source.constraints[i].kind == ConstraintKind::Eq;
+    if proof.feasible
+        || !proof
+            .constraints
+            .iter()
+            .any(|c| !c.verified && is_eq(c.index))
+    {
+        return proof;
+    }
+    let bx = match affine::project(source, x) {
+        Ok(b) => b,
+        Err(e) => {
+            for c in proof.constraints.iter_mut().filter(|c| !c.verified) {
+                if is_eq(c.index) {
+                    c.note.push_str(&format!("; no nearby exact point: {e}"));
+                }
+            }
+            return proof;
+        }
+    };
+    let constraints: Vec<ConstraintVerification> = source
+        .constraints
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            if c.kind == ConstraintKind::Eq {
+                let mut v = proof.constraints[i].clone();
+                v.verified = true;
+                v.at_nearby_point = true;
+                v.note.clear();
+                v
+            } else {
+                let mut v = verify_constraint_on(i, c, &bx.center, &bx.radius);
+                v.at_nearby_point = true;
+                v
+            }
+        })
+        .collect();
+    PointProof {
+        feasible: constraints.iter().all(|c| c.verified),
+        constraints,
+        nearby: Some(NearbyPoint {
+            equality_rows: bx.rows,
+            max_shift: bx.max_shift,
+            max_radius: bx.radius.iter().fold(0.0, |a: f64, &r| a.max(r)),
+        }),
+        center: bx.center,
+        radius: bx.radius,
+    }
+}
+
+/// [`verify_with`] at the default level ([`VerifyLevel::Full`]).
 pub fn verify(
     source: &Problem,
     canonical: &Problem,
     conic: &ConicProblem,
     res: &SolveResult,
     certified: bool,
+) -> VerifyReport {
+    verify_with(source, canonical, conic, res, certified, VerifyLevel::Full)
+}
+
+/// Verifies the answer `res` of `conic` (compiled from `canonical`) against
+/// the user's `source` problem; `certified` is the a-posteriori check's
+/// verdict (a prerequisite of *verified*). Never panics; trouble is a note.
+pub fn verify_with(
+    source: &Problem,
+    canonical: &Problem,
+    conic: &ConicProblem,
+    res: &SolveResult,
+    certified: bool,
+    level: VerifyLevel,
 ) -> VerifyReport {
     let t0 = Instant::now();
     let mut rep = VerifyReport {
@@ -339,22 +495,26 @@ pub fn verify(
         constraints: Vec::new(),
         enclosure: None,
         infeasibility: None,
+        nearby: None,
+        level,
         failures: Vec::new(),
         seconds: 0.0,
         data: DATA_NOTE,
     };
+    if level == VerifyLevel::None {
+        rep.failures
+            .push("verification switched off (--verify none)".into());
+        return rep;
+    }
     if !certified {
         rep.failures
             .push("not certified: verification needs the check to pass first".into());
     }
     if res.status.has_solution() {
-        rep.constraints = source
-            .constraints
-            .iter()
-            .enumerate()
-            .map(|(i, c)| verify_constraint(i, c, &res.x))
-            .collect();
-        rep.feasibility_verified = rep.constraints.iter().all(|c| c.verified);
+        let point = verify_point(source, &res.x);
+        rep.constraints = point.constraints.clone();
+        rep.nearby = point.nearby.clone();
+        rep.feasibility_verified = point.feasible;
         for c in rep.constraints.iter().filter(|c| !c.verified) {
             rep.failures.push(format!(
                 "constraint {} `{}`: {}",
@@ -364,7 +524,12 @@ pub fn verify(
             ));
         }
         if !matches!(source.objective, Objective::Feasibility) {
-            let enc = enclosure(source, canonical, conic, res, rep.feasibility_verified);
+            let resolves = if level == VerifyLevel::Full {
+                &PERTURB[..]
+            } else {
+                &[]
+            };
+            let enc = enclosure(source, canonical, conic, res, &point, resolves);
             if let Some(n) = &enc.lower_note {
                 rep.failures.push(format!("lower bound: {n}"));
             }
@@ -401,14 +566,12 @@ pub fn verify(
         }
         rep.infeasibility = Some(iv);
     } else if res.status.is_dual_infeasible() {
-        rep.failures
-            .push("certificates of unboundedness are not verified (not implemented)".into());
-        rep.infeasibility = Some(InfeasibilityVerification {
-            claim: "dual_infeasible",
-            verified: false,
-            bound: None,
-            note: "not implemented".into(),
-        });
+        let iv = verify_ray(canonical, &res.x);
+        if !iv.verified {
+            rep.failures
+                .push(format!("unboundedness certificate: {}", iv.note));
+        }
+        rep.infeasibility = Some(iv);
     } else {
         rep.failures
             .push(format!("solver status {}: nothing to verify", res.status));
@@ -418,24 +581,88 @@ pub fn verify(
     rep
 }
 
+/// Verifies an improving ray `d` (the solver's certificate of dual
+/// infeasibility) of `problem`: every constraint's homogeneous part
+/// `sum_k d_k N_jk` in its cone (equalities: exactly zero at a nearby exact
+/// `d*`, [`affine`]; margins do not enter the recession cone) and a proven
+/// `g(d) < 0` for the minimised objective's linear part. Then the dual is
+/// infeasible (for dual multipliers `Y_j` in the dual cones with
+/// `g_k = sum_j <N_jk, Y_j>`, `g(d) = sum_j <N_j(d), Y_j> >= 0`), and the
+/// problem is unbounded below whenever it is feasible: `x + t d` stays
+/// feasible and `g` decreases without bound. The bound reported is the proven
+/// upper bound of `g(d)` (`< 0` verifies).
+pub fn verify_ray(problem: &Problem, x: &[f64]) -> InfeasibilityVerification {
+    let n = problem.num_unknowns().min(x.len());
+    let d = &x[..n];
+    let fail = |note: String, bound: Option<f64>| InfeasibilityVerification {
+        claim: "dual_infeasible",
+        verified: false,
+        bound,
+        note,
+    };
+    if matches!(problem.objective, Objective::Feasibility) {
+        return fail("a feasibility problem has no improving ray".into(), None);
+    }
+    let mut h = problem.clone();
+    for c in &mut h.constraints {
+        c.margin = 0.0;
+        let entries: Vec<((usize, usize), LinExpr)> =
+            c.expr.iter().map(|(&ij, e)| (ij, e.clone())).collect();
+        for ((i, j), mut e) in entries {
+            e.constant = 0.0;
+            c.expr.set(i, j, e);
+        }
+    }
+    let (mut g, _) = minimised(&problem.objective);
+    g.constant = 0.0;
+    let pp = verify_point(&h, d);
+    if !pp.feasible {
+        let why: Vec<String> = pp
+            .constraints
+            .iter()
+            .filter(|c| !c.verified)
+            .map(|c| format!("constraint {} `{}`: {}", c.index + 1, c.text, c.note))
+            .collect();
+        return fail(
+            format!(
+                "the ray is not verified in the recession cone ({})",
+                why.join("; ")
+            ),
+            None,
+        );
+    }
+    match pp.upper_bound(&g) {
+        Some(ub) if ub < 0.0 => InfeasibilityVerification {
+            claim: "dual_infeasible",
+            verified: true,
+            bound: Some(ub),
+            note: "an improving ray: the dual is infeasible, the problem unbounded if feasible"
+                .into(),
+        },
+        Some(ub) => fail(
+            format!("the objective along the ray is not proved negative (<= {ub:.3e})"),
+            Some(ub),
+        ),
+        None => fail("the objective along the ray is not finite".into(), None),
+    }
+}
+
 /// The enclosure of the optimal value of the user's objective.
 fn enclosure(
     source: &Problem,
     canonical: &Problem,
     conic: &ConicProblem,
     res: &SolveResult,
-    feasible: bool,
+    point: &PointProof,
+    resolves: &[f64],
 ) -> Enclosure {
     let (g_src, max_src) = minimised(&source.objective);
-    // Primal side: min g <= g(x) at a verified point.
-    let primal = if feasible {
-        let (v, e) = eval_ball(&g_src, &res.x);
-        let ub = add_up(v, e);
-        if ub.is_finite() {
-            Ok(ub)
-        } else {
-            Err("objective at the point is not finite".to_string())
-        }
+    // Primal side: min g <= g(x) at a verified point (or over the box
+    // holding the exact point of the equalities).
+    let primal = if point.feasible {
+        point
+            .upper_bound(&g_src)
+            .ok_or_else(|| "objective at the point is not finite".to_string())
     } else {
         Err("the point is not verified feasible".to_string())
     };
@@ -443,7 +670,7 @@ fn enclosure(
     let mut dual = dual_with_shifts(canonical, conic, res, &g_can, &[1e-12, 1e-10, 1e-8]);
     let mut primal = primal;
     let mut perturbed = Vec::new();
-    for rel in PERTURB {
+    for &rel in resolves {
         if primal.is_ok() && dual.is_ok() {
             break;
         }
@@ -468,24 +695,16 @@ fn enclosure(
             }
         } else {
             if primal.is_err() {
-                let ok = source
-                    .constraints
-                    .iter()
-                    .enumerate()
-                    .all(|(i, c)| verify_constraint(i, c, &pres.x).verified);
-                if !ok {
+                let pp = verify_point(source, &pres.x);
+                if !pp.feasible {
                     if let Err(p) = &mut primal {
                         p.push_str(&format!(
                             "; nor is the point of the re-solve perturbed by {rel:.0e}"
                         ));
                     }
-                } else {
-                    let (v, e) = eval_ball(&g_src, &pres.x);
-                    let ub = add_up(v, e);
-                    if ub.is_finite() {
-                        primal = Ok(ub);
-                        used = true;
-                    }
+                } else if let Some(ub) = pp.upper_bound(&g_src) {
+                    primal = Ok(ub);
+                    used = true;
                 }
             }
             if dual.is_err() {
@@ -511,6 +730,13 @@ fn enclosure(
             used,
             relative: rel,
         });
+    }
+    if resolves.is_empty() {
+        for side in [&mut primal, &mut dual] {
+            if let Err(e) = side {
+                e.push_str(" (no perturbed re-solve at --verify check)");
+            }
+        }
     }
     // Back to the user's sense: maximize e = -min(-e).
     let (lo, hi) = if max_src {
