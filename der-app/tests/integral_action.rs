@@ -186,3 +186,26 @@ fn anti_windup_keeps_the_integrators_bounded_under_saturation() {
     assert!(ea < band, "with anti-windup: {ea:.4} A at 0.45-0.5 s");
     assert!(eb > ea, "without anti-windup: {eb:.4} A, with: {ea:.4} A");
 }
+
+/// Program (20)'s equality P == X0 Y is verified at a nearby exact point,
+/// so both the plain and the integral design are *verified*, and the
+/// summary says what was proved.
+#[test]
+fn the_default_designs_are_verified_at_a_nearby_exact_point() {
+    let cfg = Config::default();
+    let data = design_data(&cfg).expect("experiment");
+    for integral in [false, true] {
+        let o = der_app::design::design(
+            &data,
+            &der_app::design::DesignOptions {
+                integral,
+                ..limited_design_options()
+            },
+        )
+        .expect("design");
+        assert!(o.lmi_verified, "integral {integral}: {:?}", o.verify_note);
+        let note = o.verify_note.clone().unwrap_or_default();
+        assert!(note.contains("equality rows"), "{note}");
+        assert!(der_app::report::format::design(&o).contains("LMI verified"));
+    }
+}

@@ -177,7 +177,8 @@ pub struct DesignOutcome {
     pub not_falsified: bool,
     /// The LMI solution is *verified* by lmi-dsl's rigorous floating-point
     /// bounds (above certified; for the parsed binary64 data), and, when it
-    /// is not, the first reason.
+    /// is not, the first reason; when it is, at the exact solution of the
+    /// equalities near the returned point, what was proved there.
     pub lmi_verified: bool,
     pub verify_note: Option<String>,
     /// Failed checks (empty when lmi_certified).
@@ -410,7 +411,19 @@ pub fn design(data: &DesignData, options: &DesignOptions) -> Result<DesignOutcom
         status: solved.status().to_string(),
         lmi_certified,
         lmi_verified: solved.outcome.verification.verified,
-        verify_note: solved.outcome.verification.failures.first().cloned(),
+        verify_note: {
+            let v = &solved.outcome.verification;
+            match (&v.nearby, v.failures.first()) {
+                (_, Some(f)) => Some(f.clone()),
+                (Some(p), None) if v.verified => Some(format!(
+                    "proved at an exact solution of the {} equality rows within {:.1e} of the \
+                     returned point (every constraint verified on a box of radius {:.1e} around \
+                     it)",
+                    p.equality_rows, p.max_shift, p.max_radius
+                )),
+                _ => None,
+            }
+        },
         not_falsified: lmi_certified && remainder.verdict == Verdict::Consistent,
         check_failures,
         k,

@@ -66,7 +66,8 @@ pub fn design(o: &DesignOutcome) -> String {
     }
     if o.lmi_certified {
         s.push_str(&match (&o.lmi_verified, &o.verify_note) {
-            (true, _) => "LMI verified (rigorous floating-point bounds)\n".to_string(),
+            (true, Some(n)) => format!("LMI verified (rigorous floating-point bounds): {n}\n"),
+            (true, None) => "LMI verified (rigorous floating-point bounds)\n".to_string(),
             (false, Some(n)) => format!("LMI not verified (rigorous bounds): {n}\n"),
             (false, None) => "LMI not verified (rigorous bounds)\n".to_string(),
         });
