@@ -158,31 +158,6 @@ fn atom_term(e: &ast::Expr) -> Option<(f64, ir::OutFn, &ast::Expr)> {
     }
 }
 
-/// The signed terms of a sum (`true`: subtracted).
-fn signed_terms<'e>(e: &'e ast::Expr, minus: bool, out: &mut Vec<(bool, &'e ast::Expr)>) {
-    use ast::{BinOp, ExprKind};
-    match &e.kind {
-        ExprKind::Binary {
-            op: BinOp::Add,
-            lhs,
-            rhs,
-        } => {
-            signed_terms(lhs, minus, out);
-            signed_terms(rhs, minus, out);
-        }
-        ExprKind::Binary {
-            op: BinOp::Sub,
-            lhs,
-            rhs,
-        } => {
-            signed_terms(lhs, minus, out);
-            signed_terms(rhs, !minus, out);
-        }
-        ExprKind::Neg(a) => signed_terms(a, !minus, out),
-        _ => out.push((minus, e)),
-    }
-}
-
 #[derive(Clone, Debug, PartialEq)]
 pub struct TConstraint {
     pub label: Option<String>,
@@ -808,7 +783,7 @@ impl Elaborator<'_> {
             return;
         }
         let mut terms = Vec::new();
-        signed_terms(&o.expr, false, &mut terms);
+        crate::passes::algebra::signed_terms(&o.expr, false, &mut terms);
         let mut atoms = Vec::new();
         let mut rest: Option<ast::Expr> = None;
         let mut failed = false;

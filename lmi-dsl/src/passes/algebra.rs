@@ -462,31 +462,34 @@ fn split_leading_number(e: &Expr) -> Option<(Expr, Expr)> {
 
 /// The top-level additive terms of `e`, with their signs (`true` = subtracted).
 pub fn terms(e: &Expr) -> Vec<(bool, Expr)> {
-    fn go(e: &Expr, minus: bool, out: &mut Vec<(bool, Expr)>) {
-        match &e.kind {
-            ExprKind::Binary {
-                op: BinOp::Add,
-                lhs,
-                rhs,
-            } => {
-                go(lhs, minus, out);
-                go(rhs, minus, out);
-            }
-            ExprKind::Binary {
-                op: BinOp::Sub,
-                lhs,
-                rhs,
-            } => {
-                go(lhs, minus, out);
-                go(rhs, !minus, out);
-            }
-            ExprKind::Neg(a) => go(a, !minus, out),
-            _ => out.push((minus, e.clone())),
-        }
-    }
     let mut out = Vec::new();
-    go(e, false, &mut out);
-    out
+    signed_terms(e, false, &mut out);
+    out.into_iter().map(|(m, t)| (m, t.clone())).collect()
+}
+
+/// [`terms`] without copying: the terms of `e` appended to `out`, each
+/// with its sign (`true` = subtracted; `minus` flips them all).
+pub fn signed_terms<'e>(e: &'e Expr, minus: bool, out: &mut Vec<(bool, &'e Expr)>) {
+    match &e.kind {
+        ExprKind::Binary {
+            op: BinOp::Add,
+            lhs,
+            rhs,
+        } => {
+            signed_terms(lhs, minus, out);
+            signed_terms(rhs, minus, out);
+        }
+        ExprKind::Binary {
+            op: BinOp::Sub,
+            lhs,
+            rhs,
+        } => {
+            signed_terms(lhs, minus, out);
+            signed_terms(rhs, !minus, out);
+        }
+        ExprKind::Neg(a) => signed_terms(a, !minus, out),
+        _ => out.push((minus, e)),
+    }
 }
 
 /// Whether `e` is the number 0.
