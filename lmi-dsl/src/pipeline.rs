@@ -19,6 +19,8 @@ pub struct Attempt {
     pub seconds: f64,
     pub certified: bool,
     pub failures: Vec<String>,
+    /// The KKT factorisation Clarabel used ([`crate::solve::KktInfo::describe`]).
+    pub kkt: String,
 }
 
 /// Wall times of the stages, seconds.
@@ -218,6 +220,7 @@ pub fn solve_checked(
             seconds: res.solve_seconds,
             certified: rep.certified,
             failures: rep.failures.clone(),
+            kkt: res.kkt.describe(),
         });
         // Another attempt would hit the same wall-clock limit again.
         let done = rep.certified || res.status == SolveStatus::MaxTime;

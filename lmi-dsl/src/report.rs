@@ -126,6 +126,10 @@ pub fn to_json(problem: &Problem, out: &Outcome, extra_timings: &[(&str, f64)]) 
         "attempts".into(),
         serde_json::to_value(&out.attempts).unwrap_or(Value::Null),
     );
+    root.insert(
+        "kkt".into(),
+        serde_json::to_value(&out.result.kkt).unwrap_or(Value::Null),
+    );
     root.insert("iterations".into(), json!(out.result.iterations));
     root.insert(
         "residuals".into(),
@@ -137,6 +141,7 @@ pub fn to_json(problem: &Problem, out: &Outcome, extra_timings: &[(&str, f64)]) 
     }
     t.insert("compile".into(), json!(out.timings.compile));
     t.insert("solve".into(), json!(out.timings.solve));
+    t.insert("clarabel_solve".into(), json!(out.result.clarabel_seconds));
     t.insert("check".into(), json!(out.timings.check));
     t.insert("verify".into(), json!(out.timings.verify));
     root.insert("timings".into(), Value::Object(t));
@@ -260,11 +265,14 @@ pub fn summary(problem: &Problem, out: &Outcome, extra_timings: &[(&str, f64)]) 
             c.text, c.smallest, c.largest, c.ratio
         ));
     }
+    if out.attempts.len() == 1 && !out.result.kkt.solver.is_empty() {
+        s.push_str(&format!("kkt: {}\n", out.result.kkt.describe()));
+    }
     if out.attempts.len() > 1 {
         s.push_str("attempts:\n");
         for a in &out.attempts {
             s.push_str(&format!(
-                "  {} -> {} in {} it, {:.3}s, {}\n",
+                "  {} -> {} in {} it, {:.3}s, {}{}\n",
                 a.settings,
                 a.status,
                 a.iterations,
@@ -273,6 +281,11 @@ pub fn summary(problem: &Problem, out: &Outcome, extra_timings: &[(&str, f64)]) 
                     "certified"
                 } else {
                     "not certified"
+                },
+                if a.kkt.is_empty() {
+                    String::new()
+                } else {
+                    format!("; kkt {}", a.kkt)
                 }
             ));
         }

@@ -52,6 +52,10 @@ pub struct Row {
     pub verify_seconds: f64,
     /// Why the verification failed, if it did.
     pub verify_note: String,
+    /// The KKT factorisation of the answer's attempt (`qdldl` / `faer`) and
+    /// the number of attempts.
+    pub kkt: String,
+    pub attempts: usize,
 }
 
 /// Reads `| name | m | n | value |` rows from the SDPLIB README.
@@ -148,6 +152,8 @@ pub fn run_one_with(
         solve_seconds: 0.0,
         verify_seconds: 0.0,
         verify_note: String::new(),
+        kkt: String::new(),
+        attempts: 0,
     };
     let problem = match crate::sdpa::read_file(&path) {
         Ok(p) => p,
@@ -187,6 +193,8 @@ pub fn run_one_with(
     let v = &out.verification;
     row.verified = v.verified;
     row.solve_seconds = out.timings.solve;
+    row.kkt = out.result.kkt.solver.clone();
+    row.attempts = out.attempts.len();
     row.verify_seconds = out.timings.verify;
     if let Some(e) = &v.enclosure {
         row.lower = e.lower;
@@ -273,7 +281,7 @@ pub fn format_verify_table(rows: &[Row]) -> String {
 /// The table as text.
 pub fn format_table(rows: &[Row]) -> String {
     let mut s = format!(
-        "{:<10} {:>16} {:>16} {:>10} {:<16} {:>9} {:>8} {:>8} {:>16} {:>16} {:>8}  {}\n",
+        "{:<10} {:>16} {:>16} {:>10} {:<16} {:>9} {:>8} {:>8} {:>5} {:>16} {:>16} {:>8}  {}\n",
         "problem",
         "published",
         "ours",
@@ -282,6 +290,7 @@ pub fn format_table(rows: &[Row]) -> String {
         "certified",
         "verified",
         "time[s]",
+        "kkt",
         "lower",
         "upper",
         "width",
@@ -307,7 +316,7 @@ pub fn format_table(rows: &[Row]) -> String {
         }
         let bound = |v: Option<f64>| v.map_or("-".into(), |v| format!("{v:.9e}"));
         s.push_str(&format!(
-            "{:<10} {:>16} {:>16} {:>10} {:<16} {:>9} {:>8} {:>8.2} {:>16} {:>16} {:>8}  {}\n",
+            "{:<10} {:>16} {:>16} {:>10} {:<16} {:>9} {:>8} {:>8.2} {:>5} {:>16} {:>16} {:>8}  {}\n",
             r.problem,
             publ,
             ours,
@@ -316,6 +325,7 @@ pub fn format_table(rows: &[Row]) -> String {
             if r.certified { "yes" } else { "no" },
             if r.verified { "yes" } else { "no" },
             r.seconds,
+            r.kkt,
             bound(r.lower),
             bound(r.upper),
             r.width.map_or("-".into(), |w| format!("{w:.1e}")),

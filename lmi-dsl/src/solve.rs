@@ -4,7 +4,9 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::time::Instant;
 
 use clarabel::algebra::CscMatrix;
-use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus as ClStatus};
+use clarabel::solver::{
+    DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus as ClStatus,
+};
 use serde::Serialize;
 
 use crate::compile::ConicProblem;
@@ -37,6 +39,38 @@ impl MergeMethod {
     }
 }
 
+/// Clarabel's sparse LDL factorisation of the KKT system (`direct_solve_method`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum KktMethod {
+    /// QDLDL: simplicial, one thread.
+    Qdldl,
+    /// faer's supernodal LDL (Clarabel's `faer-sparse` feature), on all cores.
+    Faer,
+    /// Clarabel's own rule: after an AMD ordering, faer when the factorisation
+    /// does at least 40 flops per nonzero of L (dense fronts), QDLDL otherwise.
+    Auto,
+}
+
+impl KktMethod {
+    pub fn as_clarabel(self) -> &'static str {
+        match self {
+            KktMethod::Qdldl => "qdldl",
+            KktMethod::Faer => "faer",
+            KktMethod::Auto => "auto",
+        }
+    }
+
+    /// Parses `qdldl`, `faer` or `auto`.
+    pub fn parse(s: &str) -> Option<KktMethod> {
+        match s {
+            "qdldl" => Some(KktMethod::Qdldl),
+            "faer" => Some(KktMethod::Faer),
+            "auto" => Some(KktMethod::Auto),
+            _ => None,
+        }
+    }
+}
+
 /// Solver settings the user can reach (everything else is clarabel's default).
 ///
 /// The default clique merging stays Clarabel's `clique_graph`, by measurement
@@ -64,6 +98,8 @@ pub struct SolverSettings {
     pub chordal_decomposition: bool,
     pub merge_method: MergeMethod,
     pub presolve: bool,
+    /// The KKT factorisation; `auto` by default (see [`KktMethod::Auto`]).
+    pub kkt: KktMethod,
 }
 
 impl Default for SolverSettings {
@@ -79,6 +115,7 @@ impl Default for SolverSettings {
             chordal_decomposition: true,
             merge_method: MergeMethod::CliqueGraph,
             presolve: true,
+            kkt: KktMethod::Auto,
         }
     }
 }
@@ -87,7 +124,8 @@ impl SolverSettings {
     /// One-line description for reports.
     pub fn describe(&self) -> String {
         format!(
-            "chordal={} merge={} equilibrate={} max_iter={} tol_feas={:e} tol_gap_rel={:e}",
+            "kkt={} chordal={} merge={} equilibrate={} max_iter={} tol_feas={:e} tol_gap_rel={:e}",
+            self.kkt.as_clarabel(),
             self.chordal_decomposition,
             self.merge_method.as_clarabel(),
             self.equilibrate,
@@ -199,7 +237,42 @@ pub struct SolveResult {
     pub r_dual: f64,
     /// Wall time of setup + solve, seconds.
     pub solve_seconds: f64,
+    /// Clarabel's own `solve_time` (its solve call, setup excluded), seconds.
+    pub clarabel_seconds: f64,
     pub settings: SolverSettings,
+    /// The KKT factorisation Clarabel used (empty when setup failed).
+    pub kkt: KktInfo,
+}
+
+/// Clarabel's report of its KKT factorisation.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct KktInfo {
+    /// `qdldl` or `faer` (what `auto` chose).
+    pub solver: String,
+    pub threads: usize,
+    /// Side of the KKT matrix (after presolve and chordal decomposition).
+    pub dim: usize,
+    /// Nonzeros of its upper triangle and of the factor L.
+    pub nnz: usize,
+    pub nnz_l: usize,
+}
+
+impl KktInfo {
+    /// `faer (2 threads), KKT 1234, nnz 5678, nnz(L) 9012`; empty when unknown.
+    pub fn describe(&self) -> String {
+        if self.solver.is_empty() {
+            return String::new();
+        }
+        format!(
+            "{} ({} thread{}), KKT side {}, nnz {}, nnz(L) {}",
+            self.solver,
+            self.threads,
+            if self.threads == 1 { "" } else { "s" },
+            self.dim,
+            self.nnz,
+            self.nnz_l
+        )
+    }
 }
 
 impl SolveResult {
@@ -215,16 +288,16 @@ impl SolveResult {
             r_prim: f64::NAN,
             r_dual: f64::NAN,
             solve_seconds: seconds,
+            clarabel_seconds: 0.0,
             settings: settings.clone(),
+            kkt: KktInfo::default(),
         }
     }
 }
 
-/// Solves `problem` with clarabel. Never panics: setup errors and internal panics of
-/// the solver become [`SolveStatus::SolverError`].
-pub fn solve(problem: &ConicProblem, settings: &SolverSettings) -> SolveResult {
-    let start = Instant::now();
-    let cl_settings = match DefaultSettingsBuilder::default()
+/// Clarabel's settings for `settings` (everything else Clarabel's default).
+pub fn clarabel_settings(settings: &SolverSettings) -> Result<DefaultSettings<f64>, String> {
+    DefaultSettingsBuilder::default()
         .verbose(settings.verbose)
         .max_iter(settings.max_iter)
         .time_limit(settings.time_limit)
@@ -235,8 +308,41 @@ pub fn solve(problem: &ConicProblem, settings: &SolverSettings) -> SolveResult {
         .chordal_decomposition_enable(settings.chordal_decomposition)
         .chordal_decomposition_merge_method(settings.merge_method.as_clarabel().to_string())
         .presolve_enable(settings.presolve)
+        .direct_solve_method(settings.kkt.as_clarabel().to_string())
         .build()
-    {
+        .map_err(|e| e.to_string())
+}
+
+/// Writes `problem` and `settings` as the JSON of Clarabel's `write_to_file`
+/// (`P`, `q`, `A`, `b`, `cones`, `settings`), which Clarabel's
+/// `load_from_file` (Rust, Python) reads: the problem exactly as [`solve`]
+/// hands it to Clarabel, for timing another Clarabel build on it.
+pub fn write_clarabel_json(
+    problem: &ConicProblem,
+    settings: &SolverSettings,
+    path: &std::path::Path,
+) -> Result<(), String> {
+    let mut cl = clarabel_settings(settings)?;
+    // JSON has no infinity; Clarabel's own writer stores f64::MAX instead.
+    if cl.time_limit == f64::INFINITY {
+        cl.time_limit = f64::MAX;
+    }
+    let json = serde_json::json!({
+        "P": CscMatrix::<f64>::zeros((problem.n, problem.n)),
+        "q": problem.q,
+        "A": problem.a_csc(),
+        "b": problem.b,
+        "cones": problem.clarabel_cones(),
+        "settings": cl,
+    });
+    std::fs::write(path, json.to_string()).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Solves `problem` with clarabel. Never panics: setup errors and internal panics of
+/// the solver become [`SolveStatus::SolverError`].
+pub fn solve(problem: &ConicProblem, settings: &SolverSettings) -> SolveResult {
+    let start = Instant::now();
+    let cl_settings = match clarabel_settings(settings) {
         Ok(s) => s,
         Err(e) => {
             return SolveResult::failed(
@@ -253,11 +359,19 @@ pub fn solve(problem: &ConicProblem, settings: &SolverSettings) -> SolveResult {
         let mut solver = DefaultSolver::new(&p, &problem.q, &a, &problem.b, &cones, cl_settings)
             .map_err(|e| format!("setup failed: {e}"))?;
         solver.solve();
-        Ok::<_, String>(solver.solution)
+        let li = &solver.info.linsolver;
+        let kkt = KktInfo {
+            solver: li.name.clone(),
+            threads: li.threads,
+            dim: solver.data.n + solver.data.m,
+            nnz: li.nnzA,
+            nnz_l: li.nnzL,
+        };
+        Ok::<_, String>((solver.solution, kkt))
     }));
     let seconds = start.elapsed().as_secs_f64();
-    let sol = match run {
-        Ok(Ok(sol)) => sol,
+    let (sol, kkt) = match run {
+        Ok(Ok(sol_kkt)) => sol_kkt,
         Ok(Err(msg)) => {
             return SolveResult::failed(SolveStatus::SolverError(msg), settings, seconds)
         }
@@ -285,6 +399,8 @@ pub fn solve(problem: &ConicProblem, settings: &SolverSettings) -> SolveResult {
         r_prim: sol.r_prim,
         r_dual: sol.r_dual,
         solve_seconds: seconds,
+        clarabel_seconds: sol.solve_time,
         settings: settings.clone(),
+        kkt,
     }
 }

@@ -145,6 +145,8 @@ fn row(problem: &str, published: Published, ours: Option<f64>, note: &str) -> Ro
         solve_seconds: 0.2,
         verify_seconds: 0.05,
         verify_note: String::new(),
+        kkt: "qdldl".into(),
+        attempts: 1,
     }
 }
 

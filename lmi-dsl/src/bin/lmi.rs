@@ -11,7 +11,7 @@ use std::time::Instant;
 use clap::{Args, Parser, Subcommand};
 use lmi_dsl::pipeline::solve_checked;
 use lmi_dsl::report::{self, EXIT_BAD_INPUT};
-use lmi_dsl::solve::{MergeMethod, SolverSettings};
+use lmi_dsl::solve::{KktMethod, MergeMethod, SolverSettings};
 use lmi_dsl::{check::CheckTolerances, sdpa, sdplib};
 
 // Printing that survives a closed pipe: the library's macros.
@@ -80,6 +80,11 @@ enum Command {
         /// Print one JSON object instead of the summary.
         #[arg(long)]
         json: bool,
+        /// Do not solve: write the problem as Clarabel receives it, with the
+        /// settings, in the JSON of Clarabel's `write_to_file` (read by
+        /// `clarabel.load_from_file`; see bench/README.md).
+        #[arg(long, value_name = "OUT")]
+        clarabel_json: Option<PathBuf>,
         #[command(flatten)]
         solver: SolverArgs,
     },
@@ -157,6 +162,10 @@ struct SolverArgs {
     merge_method: String,
     #[arg(long)]
     no_equilibrate: bool,
+    /// KKT factorisation: qdldl (simplicial, 1 thread), faer (supernodal,
+    /// all cores) or auto (Clarabel's choice by the flops per nonzero of L).
+    #[arg(long, default_value = "auto")]
+    kkt: String,
     /// Do not retry with other settings when the check fails.
     #[arg(long)]
     no_retry: bool,
@@ -176,6 +185,8 @@ impl SolverArgs {
                 self.merge_method
             )
         })?;
+        let kkt = KktMethod::parse(&self.kkt)
+            .ok_or_else(|| format!("--kkt: expected qdldl, faer or auto, found `{}`", self.kkt))?;
         for (name, v) in [
             ("--tol-gap-abs", self.tol_gap_abs),
             ("--tol-gap-rel", self.tol_gap_rel),
@@ -207,6 +218,7 @@ impl SolverArgs {
             chordal_decomposition: !self.no_chordal,
             merge_method,
             presolve: true,
+            kkt,
         };
         let t = CheckTolerances {
             primal: self.check_tol_primal,
@@ -222,7 +234,12 @@ fn code(c: i32) -> ExitCode {
     ExitCode::from(c.clamp(0, 255) as u8)
 }
 
-fn run_sdpa(file: &std::path::Path, json: bool, solver: &SolverArgs) -> i32 {
+fn run_sdpa(
+    file: &std::path::Path,
+    json: bool,
+    clarabel_json: Option<&std::path::Path>,
+    solver: &SolverArgs,
+) -> i32 {
     let (settings, tol) = match solver.settings() {
         Ok(s) => s,
         Err(e) => {
@@ -239,6 +256,18 @@ fn run_sdpa(file: &std::path::Path, json: bool, solver: &SolverArgs) -> i32 {
         }
     };
     let read = t0.elapsed().as_secs_f64();
+    if let Some(path) = clarabel_json {
+        let written = lmi_dsl::compile::compile(&problem)
+            .map_err(|e| e.to_string())
+            .and_then(|c| lmi_dsl::solve::write_clarabel_json(&c, &settings, path));
+        return match written {
+            Ok(()) => 0,
+            Err(e) => {
+                errln!("error: {e}");
+                EXIT_BAD_INPUT
+            }
+        };
+    }
     let out = match solve_checked(&problem, &problem, &settings, &tol, !solver.no_retry) {
         Ok(o) => o,
         Err(e) => {
@@ -376,7 +405,12 @@ fn main() -> ExitCode {
                 EXIT_BAD_INPUT
             }
         },
-        Command::Sdpa { file, json, solver } => run_sdpa(file, *json, solver),
+        Command::Sdpa {
+            file,
+            json,
+            clarabel_json,
+            solver,
+        } => run_sdpa(file, *json, clarabel_json.as_deref(), solver),
         Command::SdpaTable {
             dir,
             only,
