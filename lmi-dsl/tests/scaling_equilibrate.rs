@@ -84,7 +84,9 @@ fn result(status: SolveStatus, x: Vec<f64>, s: Vec<f64>, z: Vec<f64>) -> SolveRe
         r_prim: 0.0,
         r_dual: 0.0,
         solve_seconds: 0.0,
+        clarabel_seconds: 0.0,
         settings: SolverSettings::default(),
+        kkt: Default::default(),
     }
 }
 
