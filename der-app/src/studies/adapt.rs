@@ -59,9 +59,24 @@ pub enum AdaptError {
     /// Bad settings.
     #[error("{0}")]
     Settings(String),
-    /// The nominal design, experiment or simulation failed.
+    /// The study could not go on (no gain, a controller refused its settings).
     #[error("{0}")]
     Study(String),
+    /// The configuration is invalid.
+    #[error(transparent)]
+    Config(#[from] crate::params::ConfigError),
+    /// The data experiment failed.
+    #[error(transparent)]
+    Experiment(#[from] crate::data::experiment::ExperimentError),
+    /// A design failed.
+    #[error(transparent)]
+    Design(#[from] crate::design::DesignError),
+    /// A set-point has no equilibrium.
+    #[error(transparent)]
+    Equilibrium(#[from] crate::equilibrium::EquilibriumError),
+    /// A closed-loop run failed.
+    #[error(transparent)]
+    Validate(#[from] crate::validate::ValidateError),
     /// Writing the report failed.
     #[error(transparent)]
     Report(#[from] ReportError),
@@ -733,10 +748,9 @@ fn run_figures(
     cfg: &Config,
     s: &AdaptSettings,
     t_switch: f64,
-) -> Result<RunFigures, String> {
+) -> Result<RunFigures, crate::equilibrium::EquilibriumError> {
     let target = [cfg.setpoint.i_d, cfg.setpoint.i_q];
-    let eq =
-        equilibrium::from_currents(changed, target[0], target[1]).map_err(|e| e.to_string())?;
+    let eq = equilibrium::from_currents(changed, target[0], target[1])?;
     let (a, b) = LumpedModel::new(*changed).linearize(&eq.xe, &eq.ue);
     let traj = &r.trajectory;
     let t_w = s.t_change + s.delay;
@@ -811,8 +825,7 @@ pub fn run_adapt(
     change: GridChange,
     s: &AdaptSettings,
 ) -> Result<AdaptRun, AdaptError> {
-    let err = |e: &dyn std::fmt::Display| AdaptError::Study(e.to_string());
-    cfg.validate().map_err(|e| err(&e))?;
+    cfg.validate()?;
     let ts = cfg.simulation.controller_period;
     crate::params::integer_ratio("experiment.h", cfg.experiment.h, ts).map_err(|e| {
         AdaptError::Settings(format!(
@@ -849,8 +862,8 @@ pub fn run_adapt(
         )));
     }
     let start = Instant::now();
-    let data = crate::data::experiment::design_data(cfg).map_err(|e| err(&e))?;
-    let nominal = design(&data, &s.options).map_err(|e| err(&e))?;
+    let data = crate::data::experiment::design_data(cfg)?;
+    let nominal = design(&data, &s.options)?;
     let nominal_design_time = start.elapsed().as_secs_f64();
     let k0 = nominal.k.ok_or_else(|| {
         AdaptError::Study(format!(
@@ -858,8 +871,7 @@ pub fn run_adapt(
             nominal.verdict()
         ))
     })?;
-    let eq = equilibrium::from_currents(&cfg.plant, cfg.setpoint.i_d, cfg.setpoint.i_q)
-        .map_err(|e| err(&e))?;
+    let eq = equilibrium::from_currents(&cfg.plant, cfg.setpoint.i_d, cfg.setpoint.i_q)?;
     let changed = change.changed(cfg);
     let scenario = ValidationScenario {
         name: format!("adapt_{}", change.stem()),
@@ -881,17 +893,15 @@ pub fn run_adapt(
         target: eq,
         gain: Some(k0),
     };
-    let r_fixed =
-        validate_controller(cfg, "fixed K0", &mut fixed, &scenario).map_err(|e| err(&e))?;
+    let r_fixed = validate_controller(cfg, "fixed K0", &mut fixed, &scenario)?;
     let mut adaptive = AdaptiveController::new(cfg, changed, s, k0, eq);
-    let r_adapt =
-        validate_controller(cfg, "re-designed K", &mut adaptive, &scenario).map_err(|e| err(&e))?;
+    let r_adapt = validate_controller(cfg, "re-designed K", &mut adaptive, &scenario)?;
     let k1 = adaptive.feedback.gain.unwrap_or(k0);
     let switched = adaptive
         .redesign
         .as_ref()
         .map_or(t_switch, |r| r.switched_at);
-    let integral = integral_design(cfg, &data, &s.options).map_err(|e| err(&e))?;
+    let integral = integral_design(cfg, &data, &s.options)?;
     let (ki_k, ki) = integral_gains(&integral)?;
     let mut with_integral = IntegralFeedback::new(
         cfg.plant,
@@ -901,28 +911,26 @@ pub fn run_adapt(
         cfg.simulation.controller_period,
         cfg.limits,
     );
-    let r_int = validate_controller(cfg, "K + integral action", &mut with_integral, &scenario)
-        .map_err(|e| err(&e))?;
+    let r_int = validate_controller(cfg, "K + integral action", &mut with_integral, &scenario)?;
     let mut vector = VectorControl::new(
         cfg.plant,
         VectorSettings::with_bandwidth(STANDARD_BANDWIDTH),
         cfg.simulation.controller_period,
         eq,
     )
-    .map_err(|e| err(&e))?;
+    .map_err(AdaptError::Settings)?;
     let r_vec = validate_controller(
         cfg,
         &format!("vector control (wc = {STANDARD_BANDWIDTH:.0} rad/s)"),
         &mut vector,
         &scenario,
-    )
-    .map_err(|e| err(&e))?;
+    )?;
     let fig = |r: &ValidationReport, g| run_figures(r, &changed, g, cfg, s, switched);
     let figures = vec![
-        fig(&r_fixed, Some((&k0, None))).map_err(|e| err(&e))?,
-        fig(&r_int, Some((&ki_k, Some(&ki)))).map_err(|e| err(&e))?,
-        fig(&r_adapt, Some((&k1, None))).map_err(|e| err(&e))?,
-        fig(&r_vec, None).map_err(|e| err(&e))?,
+        fig(&r_fixed, Some((&k0, None)))?,
+        fig(&r_int, Some((&ki_k, Some(&ki))))?,
+        fig(&r_adapt, Some((&k1, None)))?,
+        fig(&r_vec, None)?,
     ];
     Ok(AdaptRun {
         change,
