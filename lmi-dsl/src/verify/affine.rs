@@ -62,8 +62,9 @@ fn equality_rows(problem: &Problem) -> Vec<&LinExpr> {
         if c.kind != ConstraintKind::Eq {
             continue;
         }
+        let square = c.expr.is_square();
         for (&(i, j), e) in c.expr.iter() {
-            if i > j && c.expr.get(j, i) == Some(e) {
+            if square && i > j && c.expr.get(j, i) == Some(e) {
                 continue; // the mirrored entry is the same equation
             }
             rows.push(e);
