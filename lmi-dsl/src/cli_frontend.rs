@@ -398,16 +398,19 @@ pub fn run_export(path: &Path, inputs: &Inputs, targets: &ExportTargets) -> i32 
             return EXIT_BAD_INPUT;
         }
     };
+    // The text of one format, written to `path`; the error already printed.
+    let write_out = |path: &std::path::Path, text: Result<String, String>| -> Result<(), ()> {
+        let text = text.map_err(|e| errln!("error: {e}"))?;
+        std::fs::write(path, text)
+            .map_err(|e| errln!("error: cannot write {}: {e}", path.display()))
+    };
     if let Some(out_path) = &targets.cbf {
-        let text = match crate::cbf::write(&canonical) {
-            Ok(t) => t,
-            Err(e) => {
-                errln!("error: {e}");
-                return EXIT_BAD_INPUT;
-            }
-        };
-        if let Err(e) = std::fs::write(out_path, text) {
-            errln!("error: cannot write {}: {e}", out_path.display());
+        if write_out(
+            out_path,
+            crate::cbf::write(&canonical).map_err(|e| e.to_string()),
+        )
+        .is_err()
+        {
             return EXIT_BAD_INPUT;
         }
         outln!(
@@ -421,15 +424,12 @@ pub fn run_export(path: &Path, inputs: &Inputs, targets: &ExportTargets) -> i32 
     let Some(out_path) = &targets.sdpa else {
         return EXIT_CERTIFIED;
     };
-    let text = match crate::sdpa::write(&canonical) {
-        Ok(t) => t,
-        Err(e) => {
-            errln!("error: {e}");
-            return EXIT_BAD_INPUT;
-        }
-    };
-    if let Err(e) = std::fs::write(out_path, text) {
-        errln!("error: cannot write {}: {e}", out_path.display());
+    if write_out(
+        out_path,
+        crate::sdpa::write(&canonical).map_err(|e| e.to_string()),
+    )
+    .is_err()
+    {
         return EXIT_BAD_INPUT;
     }
     let constant = |c: f64| {

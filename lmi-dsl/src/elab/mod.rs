@@ -962,11 +962,10 @@ impl Elaborator<'_> {
         }
     }
 
-    /// `logdet(M)` needs a provably symmetric M (reported here otherwise).
-    fn atom_symmetric(&mut self, f: ir::OutFn, a: &TExpr) -> bool {
-        if f != ir::OutFn::LogDet {
-            return true;
-        }
+    /// `f` with the program's names so far and its square data, for the
+    /// symmetry proofs (data are taken as possibly asymmetric: bind checks
+    /// the matrices themselves).
+    fn with_symmetry_names<R>(&self, f: impl FnOnce(&symmetry::Names, &BTreeSet<usize>) -> R) -> R {
         let data_names: Vec<String> = self.out.data.iter().map(|d| d.name.clone()).collect();
         let params: Vec<String> = self.out.params.iter().map(|p| p.name.clone()).collect();
         let vars: Vec<String> = self.out.vars.iter().map(|v| v.name.clone()).collect();
@@ -976,7 +975,6 @@ impl Elaborator<'_> {
             .iter()
             .map(|v| !matches!(v.class, VarClass::Mat(..)))
             .collect();
-        // Data are taken as possibly asymmetric: bind checks the matrix itself.
         let names = symmetry::Names {
             data: &data_names,
             params: &params,
@@ -992,7 +990,15 @@ impl Elaborator<'_> {
             .filter(|(_, d)| d.shape.as_ref().is_some_and(|s| s.rows == s.cols))
             .map(|(i, _)| i)
             .collect();
-        if symmetry::prove(a, &names, &square_data).is_ok() {
+        f(&names, &square_data)
+    }
+
+    /// `logdet(M)` needs a provably symmetric M (reported here otherwise).
+    fn atom_symmetric(&mut self, f: ir::OutFn, a: &TExpr) -> bool {
+        if f != ir::OutFn::LogDet {
+            return true;
+        }
+        if self.with_symmetry_names(|n, sq| symmetry::prove(a, n, sq).is_ok()) {
             return true;
         }
         self.diags.push(
@@ -1143,31 +1149,7 @@ impl Elaborator<'_> {
                 affine: true,
                 kind: TKind::Sub(Box::new(lhs.clone()), Box::new(rhs.clone())),
             };
-            let data_names: Vec<String> = self.out.data.iter().map(|d| d.name.clone()).collect();
-            let params: Vec<String> = self.out.params.iter().map(|p| p.name.clone()).collect();
-            let vars: Vec<String> = self.out.vars.iter().map(|v| v.name.clone()).collect();
-            let var_symmetric: Vec<bool> = self
-                .out
-                .vars
-                .iter()
-                .map(|v| !matches!(v.class, VarClass::Mat(..)))
-                .collect();
-            let square_data: BTreeSet<usize> = self
-                .out
-                .data
-                .iter()
-                .enumerate()
-                .filter(|(_, d)| d.shape.as_ref().is_some_and(|s| s.rows == s.cols))
-                .map(|(i, _)| i)
-                .collect();
-            let names = symmetry::Names {
-                data: &data_names,
-                params: &params,
-                vars: &vars,
-                var_symmetric: &var_symmetric,
-                uncertain: &[],
-            };
-            match symmetry::prove(&diff, &names, &square_data) {
+            match self.with_symmetry_names(|n, sq| symmetry::prove(&diff, n, sq)) {
                 Ok(assumed) => {
                     for i in assumed {
                         self.out.data[i].must_be_symmetric.push(index);
@@ -1181,8 +1163,11 @@ impl Elaborator<'_> {
                     );
                     // A block matrix: name the offending pair of blocks in
                     // the user's text (not the expansion).
-                    let found = symmetry::block_asymmetry(&lhs, &names, &square_data)
-                        .or_else(|| symmetry::block_asymmetry(&rhs, &names, &square_data))
+                    let found = self
+                        .with_symmetry_names(|n, sq| {
+                            symmetry::block_asymmetry(&lhs, n, sq)
+                                .or_else(|| symmetry::block_asymmetry(&rhs, n, sq))
+                        })
                         .filter(|(_, _, a, b)| {
                             a.span.end > a.span.start && b.span.end > b.span.start
                         });
