@@ -229,20 +229,26 @@ pub fn run_study(cfg: &Config, settings: &StudySettings) -> Result<MicrogridStud
         gain: Some(k),
     };
     let plain_slowest = |k: &Gain| slowest_mode(&crate::num::closed_loop_eigenvalues(&am, &bm, k));
-    if let Some(k) = settings.k {
-        let (run, pq_log, controller) = match settings.k_i {
+    // K, with K_i when given; `bandwidth` overrides the inner bandwidth the
+    // outer loops of an integral loop are tuned against.
+    let run_gain =
+        |k: Gain, k_i: Option<crate::sim::IntegralGain>, bandwidth: Option<f64>| match k_i {
             Some(ki) => {
-                let ev = crate::design::integral::closed_loop_eigenvalues(&am, &bm, &k, &ki)
-                    .unwrap_or_default();
+                let slowest = bandwidth.map(Ok).unwrap_or_else(|| {
+                    slowest_mode(
+                        &crate::design::integral::closed_loop_eigenvalues(&am, &bm, &k, &ki)
+                            .unwrap_or_default(),
+                    )
+                });
                 let inner =
                     IntegralFeedback::new(cfg.plant, eq, k, ki, cfg.switched.period(), cfg.limits);
                 run_with(
                     cfg,
                     settings,
                     inner,
-                    slowest_mode(&ev),
+                    slowest,
                     "state feedback K with integral action K_i",
-                )?
+                )
             }
             None => run_with(
                 cfg,
@@ -250,8 +256,10 @@ pub fn run_study(cfg: &Config, settings: &StudySettings) -> Result<MicrogridStud
                 plain(k),
                 plain_slowest(&k),
                 "state feedback K",
-            )?,
+            ),
         };
+    if let Some(k) = settings.k {
+        let (run, pq_log, controller) = run_gain(k, settings.k_i, None)?;
         return Ok(MicrogridStudy {
             config: cfg.clone(),
             k,
@@ -268,6 +276,14 @@ pub fn run_study(cfg: &Config, settings: &StudySettings) -> Result<MicrogridStud
         DesignChoice::Plain => &[false],
         DesignChoice::Integral => &[true],
     };
+    // The integrators' slowest mode on the lumped model (about -0.01 rad/s
+    // for the filtered plant's data) says little about the inner loop on the
+    // DER's own plant; a designed integral loop's outer loops are tuned
+    // against the decay rate the program imposes instead.
+    let alpha = match crate::studies::limited_design_options().program {
+        crate::design::ProgramChoice::Limited { alpha, .. } => alpha,
+        _ => 50.0,
+    };
     let mut candidates = Vec::new();
     let mut refused = Vec::new();
     for &integral in wanted {
@@ -277,34 +293,7 @@ pub fn run_study(cfg: &Config, settings: &StudySettings) -> Result<MicrogridStud
             refused.push(format!("{label}: no K ({})", o.verdict()));
             continue;
         };
-        let candidate = match o.k_i {
-            Some(ki) if integral => {
-                // The integrators' slowest mode on the lumped model (about
-                // -0.01 rad/s for the filtered plant's data) says little about
-                // the inner loop on the DER's own plant; the outer loops are
-                // tuned against the decay rate the program imposes instead.
-                let alpha = match crate::studies::limited_design_options().program {
-                    crate::design::ProgramChoice::Limited { alpha, .. } => alpha,
-                    _ => 50.0,
-                };
-                let inner =
-                    IntegralFeedback::new(cfg.plant, eq, k, ki, cfg.switched.period(), cfg.limits);
-                run_with(
-                    cfg,
-                    settings,
-                    inner,
-                    Ok(alpha),
-                    "state feedback K with integral action K_i",
-                )?
-            }
-            _ => run_with(
-                cfg,
-                settings,
-                plain(k),
-                plain_slowest(&k),
-                "state feedback K",
-            )?,
-        };
+        let candidate = run_gain(k, o.k_i.filter(|_| integral), Some(alpha))?;
         let score = tracking_score(&candidate.0);
         candidates.push((label, o, candidate, score));
     }
