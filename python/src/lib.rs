@@ -309,6 +309,28 @@ fn solve_value(
 
 /// `(name, rows, cols, bytes)` of each array given.
 type Arrays<'py> = Vec<(String, usize, usize, Bound<'py, PyBytes>)>;
+/// `(name, path)` of each data file given.
+type Files = Vec<(String, String)>;
+/// `(name, value)` of each param given.
+type Params = Vec<(String, f64)>;
+/// `(eps, reduce, retry, verify, max_iter, time_limit, verbose, tol_gap_abs,
+/// tol_gap_rel, tol_feas)`.
+type Options = (
+    f64,
+    bool,
+    bool,
+    String,
+    u32,
+    Option<f64>,
+    bool,
+    f64,
+    f64,
+    f64,
+);
+/// The arguments of `solve_json`.
+type SolveArgs<'py> = (String, String, Arrays<'py>, Files, Params, Options);
+/// The arguments of `check_json`.
+type CheckArgs<'py> = (String, String, Arrays<'py>, Files, Params, f64);
 
 /// `solve_json(name, text, arrays, files, params, options)`: see
 /// [`solve_value`]. `arrays` are `(name, rows, cols, bytes)` with C-ordered
@@ -316,27 +338,8 @@ type Arrays<'py> = Vec<(String, usize, usize, Bound<'py, PyBytes>)>;
 /// value)`; `options` is `(eps, reduce, retry, verify, max_iter, time_limit,
 /// verbose, tol_gap_abs, tol_gap_rel, tol_feas)`.
 fn solve_json(args: &Bound<'_, PyTuple>) -> PyResult<String> {
-    type Options = (
-        f64,
-        bool,
-        bool,
-        String,
-        u32,
-        Option<f64>,
-        bool,
-        f64,
-        f64,
-        f64,
-    );
     let py = args.py();
-    let (name, text, arrays, files, params, o): (
-        String,
-        String,
-        Arrays<'_>,
-        Vec<(String, String)>,
-        Vec<(String, f64)>,
-        Options,
-    ) = args.extract()?;
+    let (name, text, arrays, files, params, o): SolveArgs<'_> = args.extract()?;
     let opts = options(o.0, o.1, o.2, &o.3, o.4, o.5, o.6, o.7, o.8, o.9)
         .map_err(|m| error_of(py, "LmiError", m, None))?;
     let data = array_data(&arrays).map_err(|m| data_error(py, m))?;
@@ -436,14 +439,7 @@ fn check_value(
 /// `check_json(name, text, arrays, files, params, eps)`: see [`check_value`].
 fn check_json(args: &Bound<'_, PyTuple>) -> PyResult<String> {
     let py = args.py();
-    let (name, text, arrays, files, params, eps): (
-        String,
-        String,
-        Arrays<'_>,
-        Vec<(String, String)>,
-        Vec<(String, f64)>,
-        f64,
-    ) = args.extract()?;
+    let (name, text, arrays, files, params, eps): CheckArgs<'_> = args.extract()?;
     let eps = positive("eps", eps).map_err(|m| error_of(py, "LmiError", m, None))?;
     let data = array_data(&arrays).map_err(|m| data_error(py, m))?;
     drop(arrays);
