@@ -7,7 +7,10 @@ import pytest
 import lmi_dsl
 from conftest import DATA, SPECS, load_json_matrices, load_text_matrix
 
-cp = pytest.importorskip("cvxpy", reason="cvxpy is not installed (pip install cvxpy)")
+try:
+    import cvxpy as cp
+except ImportError as e:  # missing, or installed without a working solver stack
+    pytest.skip(f"cvxpy cannot be imported ({e}); pip install cvxpy", allow_module_level=True)
 
 
 def _clarabel():
