@@ -7,8 +7,11 @@
 //! ```text
 //! Config --Network::new, initial_state (phasor steady state)--> x(0)
 //!   every carrier period: y = [i_od, i_oq, delta] -> controller -> u = [v_c, omega_s]
-//!   -> PWM -> RK4 between switching instants (converter + network + bus-2 blocks)
-//!   -> records (bus voltages, DER P, Q, currents, wind, battery, grid) + wall time
+//!   -> PWM edges -> exact propagation between switching instants (converter +
+//!      network, plant::switched::exact), PLLs and bus-2 blocks once per period
+//!      (or, with switched.integrator = "rk4" and for the averaged bridge, RK4
+//!      steps with the blocks stepped along)
+//!   -> records (bus voltages, DER P, Q, currents, wind, battery, grid) + CPU time
 //! ```
 //!
 //! References: with [`References::PowerToCurrents`] each DER power
@@ -26,7 +29,9 @@ pub use crate::params::microgrid as params;
 
 use crate::equilibrium;
 use crate::params::{Config, SetPoint};
+use crate::plant::switched::exact::LinearGridSide;
 use crate::plant::switched::{SwitchedDer, DER_STATES};
+use crate::sim::switched::exact_tables;
 use crate::sim::{saturate, Controller, SimError, SimStatus};
 use network::{Network, MG_STATES};
 use std::time::Instant;
@@ -114,8 +119,12 @@ pub struct MicrogridRun {
     pub cpu_time: Option<f64>,
     /// Simulated time (s).
     pub simulated_time: f64,
-    /// RK4 steps taken.
-    pub rk4_steps: usize,
+    /// Integration steps taken: RK4 steps, or intervals between switching
+    /// instants for the exact integrator.
+    pub steps: usize,
+    /// The integrator of the switched bridge ("exact" or "rk4"; "rk4" for
+    /// the bridge-averaged model).
+    pub integrator: crate::params::Integrator,
 }
 
 impl MicrogridRun {
@@ -129,6 +138,17 @@ impl MicrogridRun {
     /// Wall time / simulated time (includes waiting for a shared core).
     pub fn wall_real_time_factor(&self) -> f64 {
         self.wall_time / self.simulated_time.max(f64::MIN_POSITIVE)
+    }
+
+    /// How many times faster than real time on one core: simulated time /
+    /// CPU time of the simulating thread (wall time where the CPU time is
+    /// not available), the inverse of [`MicrogridRun::real_time_factor`].
+    pub fn speed_up(&self) -> f64 {
+        self.simulated_time
+            / self
+                .cpu_time
+                .unwrap_or(self.wall_time)
+                .max(f64::MIN_POSITIVE)
     }
 }
 
@@ -187,6 +207,12 @@ pub fn run<C: Controller + ?Sized>(
         config.plant.omega_g,
         v[0].arg(),
     );
+    let tables = exact_tables(&der, &LinearGridSide::<MG_STATES>::linear(&net))?;
+    let integrator = if tables.is_some() {
+        crate::params::Integrator::Exact
+    } else {
+        crate::params::Integrator::Rk4
+    };
     // Current set-points are known only when the simulator sets them.
     let mut i_ref = match references {
         References::PowerToCurrents => [eq0.xe[0], eq0.xe[1]],
@@ -203,9 +229,11 @@ pub fn run<C: Controller + ?Sized>(
     let start = Instant::now();
     let cpu_start = thread_cpu_time();
     let mut last = None;
+    // The measurement of the state at the period start (the end of the
+    // previous period's, which the divergence check already took).
+    let mut y = der.measure(&x);
     for k in 0..=n_periods {
         let t = k as f64 * t_c;
-        let y = der.measure(&x);
         if let Some(s) = last {
             if k % rec_every == 0 {
                 records.push(record(config, &net, &der, &x, t, &s, i_ref));
@@ -227,11 +255,15 @@ pub fn run<C: Controller + ?Sized>(
         if saturate(&mut u, &config.limits) {
             saturated += 1;
         }
-        let s = der.advance_period(&mut net, &mut x, t, y, u);
+        let s = match &tables {
+            Some(tb) => der.advance_period_exact(tb, &mut net, &mut x, t, y, u),
+            None => der.advance_period(&mut net, &mut x, t, y, u),
+        };
         steps += s.steps;
         overmod += usize::from(s.clamped);
         last = Some(s);
         let y_end = der.measure(&x);
+        y = y_end;
         let bad_net = x[DER_STATES..].iter().any(|v| !v.is_finite());
         if let Some(i) = (0..3).find(|&i| !y_end[i].is_finite() || y_end[i].abs() > bound[i]) {
             let st = crate::plant::STATES[i];
@@ -272,7 +304,8 @@ pub fn run<C: Controller + ?Sized>(
         wall_time,
         cpu_time,
         simulated_time,
-        rk4_steps: steps,
+        steps,
+        integrator,
     })
 }
 
@@ -403,14 +436,20 @@ pub fn summary(config: &Config, run: &MicrogridRun, controller: &str) -> String 
     ));
     s.push_str(&format!("status: {}\n", run.status));
     s.push_str(&format!(
-        "simulated {:.3} s in {} CPU, {:.3} s wall ({} RK4 steps): real-time factor {:.3} \
-         ({} on one core{}; wall {:.3})\n",
+        "simulated {:.3} s in {} CPU, {:.3} s wall ({} integrator, {} {}): real-time factor {:.4} \
+         (CPU / simulated time; {:.1}x faster than real time; {} on one core{}; wall {:.4})\n",
         run.simulated_time,
         run.cpu_time
-            .map_or("n/a".to_string(), |c| format!("{c:.3} s")),
+            .map_or("n/a".to_string(), |c| format!("{c:.4} s")),
         run.wall_time,
-        run.rk4_steps,
+        run.integrator,
+        run.steps,
+        match run.integrator {
+            crate::params::Integrator::Exact => "switching intervals",
+            crate::params::Integrator::Rk4 => "RK4 steps",
+        },
         run.real_time_factor(),
+        run.speed_up(),
         if run.cpu_time.is_some() {
             "CPU time"
         } else {

@@ -23,12 +23,19 @@
 //!   eq. (5); SOC' = -P / E.
 //!
 //! These discrete blocks, and the injections they produce, are held over
-//! each RK4 step (at most `switched.max_step`).
+//! each RK4 step (at most `switched.max_step`) with the RK4 integrator; with
+//! the exact one ([`crate::plant::switched::exact`], the network is linear
+//! in its states) they are stepped once per carrier period from the exact
+//! bus-2 voltages at its start, middle and end, and their injection is a
+//! current phasor rotating at omega from its angle at mid-period.
 
 use super::params::MicrogridParams;
 use crate::params::Config;
 use crate::plant::abc::{clarke, inverse_clarke, inverse_park, power_alpha_beta};
 use crate::plant::grid::park;
+use crate::plant::switched::exact::{
+    pll_step_sampled, LinearGrid, LinearGridSide, Probe, RotatingSource,
+};
 use crate::plant::switched::{GridSide, DER_STATES, I_O};
 use crate::plant::{Pll, PllState};
 use faer::c64;
@@ -411,16 +418,120 @@ impl<const N: usize> GridSide<N> for Network {
         let v2 = bus_v(x, 1);
         let prev = self.bus2.v2_prev;
         let mid = self.pll2_input([0.5 * (prev[0] + v2[0]), 0.5 * (prev[1] + v2[1])]);
-        let (i_w_ref, i_b_ref) = self.bus2_references(prev, h);
+        self.bus2_lags(prev, h);
+        self.pll2.step(&mut self.bus2.pll, mid[0], mid[1], h);
+        self.bus2.t += h;
+        self.bus2.v2_prev = v2;
+        self.update_injection(h);
+    }
+}
+
+impl Network {
+    /// The bus-2 inverters' first-order current loops over h towards the
+    /// references for the bus-2 voltage `v2` (start of the step).
+    fn bus2_lags(&mut self, v2: [f64; 2], h: f64) {
+        let (i_w_ref, i_b_ref) = self.bus2_references(v2, h);
         let b = &mut self.bus2;
         let a = 1.0 - (-h / self.params.inverter_tau).exp();
         for c in 0..2 {
             b.i_wind[c] += a * (i_w_ref[c] - b.i_wind[c]);
             b.i_bat[c] += a * (i_b_ref[c] - b.i_bat[c]);
         }
-        self.pll2.step(&mut b.pll, mid[0], mid[1], h);
-        b.t += h;
-        b.v2_prev = v2;
+    }
+
+    /// Per-axis index of the grid states of the exact integrator: buses,
+    /// lines, source, then the loads that exist.
+    fn linear_layout(&self) -> (usize, Vec<usize>) {
+        let src = 3 + self.lines.len();
+        let loads: Vec<usize> = (0..3).filter(|&k| self.loads[k].is_some()).collect();
+        (src, loads)
+    }
+}
+
+impl<const N: usize> LinearGridSide<N> for Network {
+    fn linear(&self) -> LinearGrid {
+        let (src, loads) = self.linear_layout();
+        let ng = src + 1 + loads.len();
+        let mut a = vec![vec![0.0; ng]; ng];
+        let mut from_i_o = vec![0.0; ng];
+        let mut index = Vec::with_capacity(ng);
+        for k in 0..3 {
+            index.push([V_BUS + 2 * k, V_BUS + 2 * k + 1]);
+        }
+        for (j, l) in self.lines.iter().enumerate() {
+            let r = 3 + j;
+            a[r][l.from] += 1.0 / l.series.l;
+            a[r][l.to] -= 1.0 / l.series.l;
+            a[r][r] = -l.series.r / l.series.l;
+            a[l.from][r] -= 1.0 / self.c_bus[l.from];
+            a[l.to][r] += 1.0 / self.c_bus[l.to];
+            index.push([I_LINE + 2 * j, I_LINE + 2 * j + 1]);
+        }
+        // Main grid source: L_s i_s' = e - v_3 - R_s i_s, into bus 3.
+        a[src][2] = -1.0 / self.source.l;
+        a[src][src] = -self.source.r / self.source.l;
+        a[2][src] += 1.0 / self.c_bus[2];
+        index.push([I_SRC, I_SRC + 1]);
+        for (j, &k) in loads.iter().enumerate() {
+            let r = src + 1 + j;
+            let d = self.loads[k].unwrap_or(Branch { r: 0.0, l: 1.0 });
+            a[r][k] = 1.0 / d.l;
+            a[r][r] = -d.r / d.l;
+            a[k][r] -= 1.0 / self.c_bus[k];
+            index.push([I_LOAD + 2 * k, I_LOAD + 2 * k + 1]);
+        }
+        // The DER's i_o enters bus 1 through the transformer.
+        from_i_o[0] = 1.0 / (self.ratio * self.c_bus[0]);
+        let mut pcc = vec![0.0; ng];
+        pcc[0] = 1.0 / self.ratio;
+        let mut emf = vec![0.0; ng];
+        emf[src] = 1.0 / self.source.l;
+        let mut inj = vec![0.0; ng];
+        inj[1] = 1.0 / self.c_bus[1];
+        let mut v2 = vec![0.0; ng];
+        v2[1] = 1.0;
+        LinearGrid {
+            omega: self.omega,
+            a,
+            from_i_o,
+            pcc,
+            sources: vec![
+                RotatingSource {
+                    into: emf,
+                    pcc: 0.0,
+                },
+                RotatingSource {
+                    into: inj,
+                    pcc: 0.0,
+                },
+            ],
+            index,
+            probes: vec![Probe {
+                states: v2,
+                sources: vec![0.0, 0.0],
+            }],
+        }
+    }
+
+    fn sources(&self, x: &[f64; N], h: f64, out: &mut [[f64; 2]]) {
+        let (s, c) = x[THETA_G].sin_cos();
+        out[0] = [self.e_source * c, self.e_source * s];
+        // The bus-2 injection at its angle at mid-period less omega h / 2
+        // (it then turns at omega through the period).
+        let b = &self.bus2;
+        let i = [b.i_wind[0] + b.i_bat[0], b.i_wind[1] + b.i_bat[1]];
+        let th = b.pll.theta + 0.5 * h * (self.pll2.frequency(&b.pll) - self.omega);
+        out[1] = inverse_park(th, i[0], i[1]);
+    }
+
+    fn after_period(&mut self, x: &mut [f64; N], probes: &[[[f64; 2]; 3]], h: f64) {
+        x[THETA_G] += self.omega * h;
+        let v2 = probes[0];
+        self.bus2_lags(v2[0], h);
+        let scaled = v2.map(|v| self.pll2_input(v));
+        pll_step_sampled(&self.pll2, &mut self.bus2.pll, scaled, h);
+        self.bus2.t += h;
+        self.bus2.v2_prev = v2[2];
         self.update_injection(h);
     }
 }

@@ -1,8 +1,12 @@
-//! Numerics below the models: the RK4 step and thin faer wrappers for the
-//! small dense eigenvalue problems of the design and validation
-//! (eigenvalues as faer's `c64`). Imports nothing from the crate.
+//! Numerics below the models: the RK4 step, the matrix exponential and the
+//! tabulated responses of linear systems (the switched converter's exact
+//! integrator), and thin faer wrappers for the small dense eigenvalue
+//! problems of the design and validation (eigenvalues as faer's `c64`).
+//! Imports nothing from the crate.
 
+pub mod expm;
 pub mod rk4;
+pub mod table;
 
 use faer::mat::AsMatRef;
 use faer::{c64, Mat, MatRef, Side};

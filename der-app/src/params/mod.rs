@@ -15,7 +15,7 @@ pub mod switched;
 
 pub use microgrid::MicrogridParams;
 pub use prior::PriorParams;
-pub use switched::{BridgeKind, ConverterKind, SwitchedParams};
+pub use switched::{BridgeKind, ConverterKind, Integrator, SwitchedParams};
 
 use serde::{Deserialize, Serialize};
 use std::path::Path;

@@ -46,8 +46,38 @@ pub struct SwitchedParams {
     pub v_dc: f64,
     /// Switching (carrier) frequency f_sw (Hz); the controller samples at f_sw.
     pub f_sw: f64,
-    /// Largest RK4 step inside a switching segment (s).
+    /// How the switched bridge's circuit is integrated between switching
+    /// instants (the bridge-averaged model always uses RK4).
+    pub integrator: Integrator,
+    /// Largest RK4 step inside a switching segment (s), for the RK4
+    /// integrator and the bridge-averaged model.
     pub max_step: f64,
+}
+
+/// Integration of the switched converter and its linear grid side.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Integrator {
+    /// Exact between switching instants: the circuit is linear there, so
+    /// its state moves by matrix exponentials (tabulated once per run);
+    /// the nonlinear blocks (PLLs, bus-2 devices) are stepped once per
+    /// carrier period from the exact voltages at its start, middle and end.
+    #[default]
+    Exact,
+    /// Fixed RK4 steps of at most `max_step` between switching instants,
+    /// the nonlinear blocks stepped with them (the previous integrator,
+    /// kept as the reference).
+    Rk4,
+}
+
+impl std::fmt::Display for Integrator {
+    /// The name used in the configuration (`switched.integrator`).
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Integrator::Exact => "exact",
+            Integrator::Rk4 => "rk4",
+        })
+    }
 }
 
 impl Default for SwitchedParams {
@@ -56,6 +86,7 @@ impl Default for SwitchedParams {
             bridge: BridgeKind::ThreeLevel,
             v_dc: 1000.0,
             f_sw: 10_000.0,
+            integrator: Integrator::Exact,
             max_step: 5e-6,
         }
     }

@@ -34,46 +34,93 @@ fn below(level: f64) -> (f64, f64) {
 
 /// Switching edges of one phase: (fraction, level after the edge) plus the
 /// level at the period start.
-fn phase_edges(kind: BridgeKind, m: f64) -> (f64, Vec<(f64, f64)>) {
+fn phase_edges(kind: BridgeKind, m: f64) -> (f64, [(f64, f64); 2]) {
     match kind {
         BridgeKind::TwoLevel => {
             let (t0, t1) = below(m);
-            (-1.0, vec![(t0, 1.0), (t1, -1.0)])
+            (-1.0, [(t0, 1.0), (t1, -1.0)])
         }
         BridgeKind::ThreeLevel => {
             if m >= 0.0 {
                 // +1 where c_u < m, i.e. c < 2m - 1; else 0.
                 let (t0, t1) = below(2.0 * m - 1.0);
-                (0.0, vec![(t0, 1.0), (t1, 0.0)])
+                (0.0, [(t0, 1.0), (t1, 0.0)])
             } else {
                 // -1 where c_l > m, i.e. c > 2m + 1; else 0.
                 let (t0, t1) = below(2.0 * m + 1.0);
-                (-1.0, vec![(t0, 0.0), (t1, -1.0)])
+                (-1.0, [(t0, 0.0), (t1, -1.0)])
             }
         }
     }
 }
 
-/// The pattern of one carrier period for modulating signals `m` (a, b, c).
-pub fn pattern(kind: BridgeKind, m: [f64; 3]) -> PwmPattern {
-    let mut clamped = false;
-    let mut levels = [0.0; 3];
-    let mut edges: Vec<(f64, usize, f64)> = Vec::with_capacity(6);
+/// The switching events of one carrier period, found analytically from the
+/// comparison of the held modulating signals with the triangular carrier
+/// (no search): the levels at the period start and, sorted by time, every
+/// edge as (fraction of the period, phase, level after the edge). Two edges
+/// per phase (a pulse centred in the period), so at most six; without
+/// allocation, for the exact integrator's inner loop.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PwmEdges {
+    /// Pole levels of phases a, b, c at the period start (units of v_dc / 2).
+    pub start: [f64; 3],
+    /// (fraction in [0, 1], phase 0..3, level after the edge); the first
+    /// `count` entries are used, sorted by fraction.
+    pub edges: [(f64, usize, f64); 6],
+    /// Number of edges.
+    pub count: usize,
+    /// Whether some |m| was clamped to 1 (over-modulation).
+    pub clamped: bool,
+}
+
+impl PwmEdges {
+    /// The used edges.
+    pub fn edges(&self) -> &[(f64, usize, f64)] {
+        &self.edges[..self.count]
+    }
+}
+
+/// The switching events of one carrier period for modulating signals `m`
+/// (a, b, c); non-finite m counts as 0 (and as clamped).
+pub fn edges(kind: BridgeKind, m: [f64; 3]) -> PwmEdges {
+    let mut out = PwmEdges {
+        start: [0.0; 3],
+        edges: [(0.0, 0, 0.0); 6],
+        count: 0,
+        clamped: false,
+    };
     for (k, &mk) in m.iter().enumerate() {
         let mc = if mk.is_finite() {
             mk.clamp(-1.0, 1.0)
         } else {
             0.0
         };
-        clamped |= mc != mk;
+        out.clamped |= mc != mk;
         let (start, e) = phase_edges(kind, mc);
-        levels[k] = start;
-        edges.extend(e.into_iter().map(|(t, l)| (t, k, l)));
+        out.start[k] = start;
+        for (t, l) in e {
+            out.edges[out.count] = (t, k, l);
+            out.count += 1;
+        }
     }
-    edges.sort_by(|a, b| a.0.total_cmp(&b.0));
+    // Insertion sort of six entries (stable: equal times keep phase order).
+    for i in 1..out.count {
+        let mut j = i;
+        while j > 0 && out.edges[j - 1].0 > out.edges[j].0 {
+            out.edges.swap(j - 1, j);
+            j -= 1;
+        }
+    }
+    out
+}
+
+/// The pattern of one carrier period for modulating signals `m` (a, b, c).
+pub fn pattern(kind: BridgeKind, m: [f64; 3]) -> PwmPattern {
+    let e = edges(kind, m);
+    let mut levels = e.start;
     let mut segments = Vec::with_capacity(7);
     let mut t = 0.0;
-    for (te, k, l) in edges {
+    for &(te, k, l) in e.edges() {
         if te > t {
             segments.push((t, te, levels));
             t = te;
@@ -83,7 +130,10 @@ pub fn pattern(kind: BridgeKind, m: [f64; 3]) -> PwmPattern {
     if t < 1.0 {
         segments.push((t, 1.0, levels));
     }
-    PwmPattern { segments, clamped }
+    PwmPattern {
+        segments,
+        clamped: e.clamped,
+    }
 }
 
 #[cfg(test)]

@@ -25,15 +25,24 @@
 //! output u = [v_c, omega_s] is held for the period; the modulating signals
 //! m_k = v_c cos(theta_mid - k 2 pi / 3) / (v_dc / 2) use the angle at the
 //! middle of the period, theta_mid = theta_s + omega_s T / 2, which cancels the
-//! half-period delay of regular sampling. Between two switching instants the
-//! circuit is integrated by RK4 with steps of at most `max_step`, so every
-//! switching instant lies on a step boundary (no switching-time error).
+//! half-period delay of regular sampling.
+//!
+//! Integration between two switching instants (`switched.integrator`):
+//! - `exact` (default, switched bridge behind a [`exact::LinearGridSide`]):
+//!   the circuit is linear there; [`exact`] moves the state by tabulated
+//!   matrix exponentials from the analytic switching instants, and steps the
+//!   PLL and the grid side's nonlinear blocks once per period;
+//! - `rk4` (and always for the bridge-averaged model): RK4 with steps of at
+//!   most `max_step`, every switching instant on a step boundary (no
+//!   switching-time error), the PLL and the grid blocks stepped with it.
 
 use super::abc::{self, balanced, clarke, without_zero_sequence};
 use super::pwm;
 use super::{FilteredModel, Input, Pll, PllState, State};
 use crate::num::rk4::rk4_step;
-pub use crate::params::{ConverterKind, SwitchedParams};
+pub use crate::params::{ConverterKind, Integrator, SwitchedParams};
+
+pub mod exact;
 use crate::params::{FilterParams, PllParams};
 use std::f64::consts::PI;
 
@@ -128,7 +137,8 @@ pub struct PeriodSummary {
     pub mean_power: [f64; 2],
     /// Whether the modulating signal had to be clamped (over-modulation).
     pub clamped: bool,
-    /// RK4 steps taken in the period.
+    /// Integration steps in the period: RK4 steps, or for the exact
+    /// integrator the intervals between switching edges.
     pub steps: usize,
 }
 

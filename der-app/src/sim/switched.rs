@@ -1,10 +1,13 @@
 //! The switched converter's run behind a stiff grid: the controller sampled
-//! once per carrier period around the model of [`crate::plant::switched`].
+//! once per carrier period around the model of [`crate::plant::switched`],
+//! integrated as `switched.integrator` says (exact between switching
+//! instants by default, RK4 for the bridge-averaged model).
 
 use super::{saturate, Controller, SimError, SimStatus};
-use crate::params::{Config, SetPoint};
+use crate::params::{Config, ConfigError, SetPoint};
+use crate::plant::switched::exact::{ExactTables, LinearGridSide};
 use crate::plant::switched::{
-    ConverterKind, PeriodSummary, StiffGrid, SwitchedDer, DER_STATES, STIFF_STATES,
+    ConverterKind, Integrator, PeriodSummary, StiffGrid, SwitchedDer, DER_STATES, STIFF_STATES,
 };
 use crate::signals::{State, STATES};
 
@@ -50,6 +53,7 @@ pub fn simulate_stiff_grid<C: Controller + ?Sized>(
     x[DER_STATES] = x0[2];
     let mut der = SwitchedDer::new(sp, kind, config.filter, config.pll, grid.omega_g, x0[2]);
     let mut g = grid;
+    let tables = exact_tables(&der, &g.linear())?;
     let mut periods = Vec::with_capacity(n_periods);
     let mut pending: Vec<(f64, SetPoint)> = set_points.to_vec();
     pending.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -68,7 +72,10 @@ pub fn simulate_stiff_grid<C: Controller + ?Sized>(
         if saturate(&mut u, &config.limits) {
             saturated += 1;
         }
-        let s = der.advance_period(&mut g, &mut x, t, y, u);
+        let s = match &tables {
+            Some(tb) => der.advance_period_exact(tb, &mut g, &mut x, t, y, u),
+            None => der.advance_period(&mut g, &mut x, t, y, u),
+        };
         overmod += usize::from(s.clamped);
         periods.push(s);
         let y_end = der.measure(&x);
@@ -89,5 +96,23 @@ pub fn simulate_stiff_grid<C: Controller + ?Sized>(
         status,
         saturated_periods: saturated,
         overmodulated_periods: overmod,
+    })
+}
+
+/// The exact integrator's tables when `der` uses it (switched bridge,
+/// `switched.integrator = "exact"`), else None (RK4).
+pub fn exact_tables(
+    der: &SwitchedDer,
+    grid: &crate::plant::switched::exact::LinearGrid,
+) -> Result<Option<ExactTables>, SimError> {
+    if der.kind != ConverterKind::Switched || der.params.integrator != Integrator::Exact {
+        return Ok(None);
+    }
+    ExactTables::new(der, grid).map(Some).map_err(|e| {
+        SimError::Config(ConfigError::Invalid {
+            field: "switched.integrator".into(),
+            value: der.params.integrator.to_string(),
+            reason: format!("the network's matrix exponential failed ({e}); use \"rk4\""),
+        })
     })
 }

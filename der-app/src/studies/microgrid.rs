@@ -466,15 +466,17 @@ pub fn write_section(w: &mut ReportWriter, study: &MicrogridStudy) -> Result<(),
         }
     }
     w.paragraph(&format!(
-        "Status: **{}**. Simulated {:.3} s in {} CPU time on one core ({:.3} s wall): \
-         real-time factor **{:.3}**{} (wall {:.3}). Over-modulated carrier periods: {}; \
-         saturated inputs: {}.",
+        "Status: **{}**. Simulated {:.3} s in {} CPU time on one core ({:.3} s wall; {} \
+         integrator): real-time factor **{:.4}** (CPU / simulated time, {:.1}x faster than \
+         real time){} (wall {:.4}). Over-modulated carrier periods: {}; saturated inputs: {}.",
         r.status,
         r.simulated_time,
         r.cpu_time
-            .map_or("n/a".to_string(), |c| format!("{c:.3} s")),
+            .map_or("n/a".to_string(), |c| format!("{c:.4} s")),
         r.wall_time,
+        r.integrator,
         r.real_time_factor(),
+        r.speed_up(),
         if cfg!(debug_assertions) {
             " (debug build)"
         } else {
