@@ -100,8 +100,10 @@ fn microgrid_starts_steady_and_tracks_the_power_steps() {
         );
         assert!((b[0] - a[0] - 600.0).abs() < 60.0, "{a:?} {b:?}");
         assert!((c[1] - b[1] + 400.0).abs() < 60.0, "{b:?} {c:?}");
-        // CPU time per simulated second: 0.13-0.47 measured in release; a
-        // debug build or a loaded machine is slower, a hang far slower.
+        // CPU time per simulated second, measured in release: 0.19-0.21
+        // with the averaged bridge (RK4), 0.017-0.025 with the switched one
+        // (exact integrator); a debug build or a loaded machine is slower, a
+        // hang far slower.
         let rtf = run.real_time_factor();
         assert!(rtf > 0.0 && rtf < 20.0, "real-time factor {rtf}");
     }

@@ -115,7 +115,7 @@ pub struct MicrogridRun {
     /// Wall-clock time of the simulation loop (s).
     pub wall_time: f64,
     /// CPU time of the simulating thread over the loop (s), where the OS
-    /// reports it (Linux: `/proc/thread-self/schedstat`).
+    /// reports it (`CLOCK_THREAD_CPUTIME_ID`).
     pub cpu_time: Option<f64>,
     /// Simulated time (s).
     pub simulated_time: f64,
@@ -152,13 +152,19 @@ impl MicrogridRun {
     }
 }
 
-/// CPU time of the calling thread (s): the first field of
-/// `/proc/thread-self/schedstat` (nanoseconds on the CPU). None where the
-/// file does not exist (not Linux).
+/// CPU time of the calling thread (s): `clock_gettime` with
+/// `CLOCK_THREAD_CPUTIME_ID` (exact to the nanosecond, unlike
+/// `/proc/thread-self/schedstat`, which the kernel updates only at its
+/// ticks, 4 ms here, too coarse for a 50 ms run). None where the clock is
+/// not available.
 pub fn thread_cpu_time() -> Option<f64> {
-    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
-    Some(ns * 1e-9)
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: clock_gettime writes one timespec through the valid pointer.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    (rc == 0).then_some(ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9)
 }
 
 fn set_point_for(config: &Config, t: f64, pq: [f64; 2]) -> Result<SetPoint, SimError> {

@@ -161,13 +161,15 @@ pub struct ExactTables {
     period: f64,
     /// v_dc / 2 (V).
     half_dc: f64,
-    /// Rows over z(0), stored by column (dim columns of `rows`): z(T) (dim
-    /// rows), the moments [k][i_c, v_o, i_o][axis] (18 rows), the probes at
-    /// T/2 [probe][axis]; by column so the product is a sum of scaled
-    /// columns (vectorised, no reductions).
+    /// Rows over z(0), stored by column (dim columns of `rows`): per axis
+    /// (alpha, then beta) z(T)'s n states, the moments [k][i_c, v_o, i_o]
+    /// (9) and the probes at T/2, then z(T)'s sources; by column so the
+    /// product is a sum of scaled columns (vectorised, no reductions).
     lin: Vec<f64>,
     /// Number of rows of `lin`.
     rows: usize,
+    /// The rows of each column of `lin` that can be nonzero.
+    col_range: Vec<(usize, usize)>,
     /// The probes' nonzero coefficients over z [probe][axis] (for their
     /// values at 0 and T).
     probe_rows: Vec<Vec<(usize, f64)>>,
@@ -297,31 +299,53 @@ impl ExactTables {
                 }
             }
         }
-        let rows = dim + 2 * NMOM + 2 * np;
+        // Rows by axis (alpha block, beta block: n states, 9 moments, np
+        // probes each), then the sources: a column of an axis' state only
+        // reaches its own block.
+        let ra = n + NMOM + np;
+        let rows = 2 * ra + 2 * ns;
+        let state_row = |i: usize| {
+            if i < n {
+                i
+            } else if i < 2 * n {
+                ra + i - n
+            } else {
+                2 * ra + i - 2 * n
+            }
+        };
         let mut lin = vec![0.0; rows * dim];
         for i in 0..dim {
             for j in 0..dim {
-                lin[j * rows + i] = phi[(i, j)];
+                lin[j * rows + state_row(i)] = phi[(i, j)];
             }
         }
         for k in 0..3 {
             for q in 0..NC {
                 for ax in 0..2 {
-                    let r = dim + (k * NC + q) * 2 + ax;
+                    let r = ax * ra + n + k * NC + q;
                     for j in 0..dim {
                         lin[j * rows + r] = moment(k, ax * n + q, j);
                     }
                 }
             }
         }
-        for p in 0..2 * np {
-            let r = dim + 2 * NMOM + p;
-            for j in 0..dim {
-                lin[j * rows + r] = (0..dim)
-                    .map(|i| probe_rows[p * dim + i] * phi_half[(i, j)])
-                    .sum();
+        for p in 0..np {
+            for ax in 0..2 {
+                let r = ax * ra + n + NMOM + p;
+                let pr = &probe_rows[(2 * p + ax) * dim..][..dim];
+                for j in 0..dim {
+                    lin[j * rows + r] = (0..dim).map(|i| pr[i] * phi_half[(i, j)]).sum();
+                }
             }
         }
+        let col_range: Vec<(usize, usize)> = (0..dim)
+            .map(|j| {
+                let col = &lin[j * rows..][..rows];
+                let lo = col.iter().position(|c| *c != 0.0).unwrap_or(0);
+                let hi = col.iter().rposition(|c| *c != 0.0).map_or(0, |h| h + 1);
+                (lo, hi.max(lo))
+            })
+            .collect();
         let probe_rows: Vec<Vec<(usize, f64)>> = probe_rows
             .chunks(dim)
             .map(|row| {
@@ -393,6 +417,7 @@ impl ExactTables {
             half_dc: 0.5 * der.params.v_dc,
             lin,
             rows,
+            col_range,
             probe_rows,
             table,
             full,
@@ -469,15 +494,14 @@ impl SwitchedDer {
         }
         // Free response: z(T), moments, probes at T/2.
         let rows = tb.rows;
+        let ra = n + NMOM + np;
         let mut out = [0.0; MAX_STATES + 2 * NMOM + 2 * (MAX_PROBES + 1)];
         {
             let o = &mut out[..rows];
             for (j, &zj) in z[..dim].iter().enumerate() {
-                if zj == 0.0 {
-                    continue;
-                }
-                let col = &tb.lin[j * rows..][..rows];
-                for (oi, c) in o.iter_mut().zip(col) {
+                let (lo, hi) = tb.col_range[j];
+                let col = &tb.lin[j * rows + lo..j * rows + hi];
+                for (oi, c) in o[lo..hi].iter_mut().zip(col) {
                     *oi += c * zj;
                 }
             }
@@ -491,23 +515,23 @@ impl SwitchedDer {
         let v0 = clarke(levels.map(|l| l * tb.half_dc));
         let nm = n + NMOM;
         {
-            let (sx, rest) = out.split_at_mut(dim);
-            let (mom, mid) = rest.split_at_mut(2 * NMOM);
-            let apply = |resp: &[f64], dv: [f64; 2], sx: &mut [f64], mom: &mut [f64]| {
-                for i in 0..n {
-                    sx[i] += resp[i] * dv[0];
-                    sx[n + i] += resp[i] * dv[1];
+            // resp = [g (n), moments (9)] matches each axis block's start.
+            let apply = |resp: &[f64], dv: [f64; 2], o: &mut [f64]| {
+                for (oi, r) in o[..nm].iter_mut().zip(resp) {
+                    *oi += r * dv[0];
                 }
-                for j in 0..NMOM {
-                    mom[2 * j] += resp[n + j] * dv[0];
-                    mom[2 * j + 1] += resp[n + j] * dv[1];
+                for (oi, r) in o[ra..ra + nm].iter_mut().zip(resp) {
+                    *oi += r * dv[1];
                 }
             };
-            apply(&tb.full, v0, sx, mom);
-            for p in 0..np {
-                mid[2 * p] += tb.mid_full[p] * v0[0];
-                mid[2 * p + 1] += tb.mid_full[p] * v0[1];
-            }
+            let apply_mid = |resp: &[f64], dv: [f64; 2], o: &mut [f64]| {
+                for p in 0..np {
+                    o[nm + p] += resp[p] * dv[0];
+                    o[ra + nm + p] += resp[p] * dv[1];
+                }
+            };
+            apply(&tb.full, v0, &mut out);
+            apply_mid(&tb.mid_full, v0, &mut out);
             let mut resp = [0.0; MAX_STATES + NMOM];
             let mut presp = [0.0; MAX_PROBES + 1];
             for &(frac, k, l) in pw.edges() {
@@ -518,18 +542,18 @@ impl SwitchedDer {
                 }
                 let dv = [UNIT[k][0] * dl * tb.half_dc, UNIT[k][1] * dl * tb.half_dc];
                 tb.table.eval(t_c * (1.0 - frac), 0, &mut resp[..nm]);
-                apply(&resp[..nm], dv, sx, mom);
+                apply(&resp[..nm], dv, &mut out);
                 if frac < 0.5 {
                     tb.table.eval(t_c * (0.5 - frac), nm, &mut presp[..np]);
-                    for p in 0..np {
-                        mid[2 * p] += presp[p] * dv[0];
-                        mid[2 * p + 1] += presp[p] * dv[1];
-                    }
+                    apply_mid(&presp[..np], dv, &mut out);
                 }
             }
         }
         // Unpack z(T).
-        let zt = &out[..dim];
+        let mut zt = [0.0; MAX_STATES];
+        zt[..n].copy_from_slice(&out[..n]);
+        zt[n..2 * n].copy_from_slice(&out[ra..ra + n]);
+        zt[2 * n..dim].copy_from_slice(&out[2 * ra..rows]);
         for (q, idx) in [I_C, V_O, I_O].into_iter().enumerate() {
             let abc = inverse_clarke([zt[q], zt[n + q]]);
             x[idx..idx + 3].copy_from_slice(&abc);
@@ -540,9 +564,8 @@ impl SwitchedDer {
         }
         x[THETA_S] = theta0 + u[1] * t_c;
         for (p, s) in samples.iter_mut().enumerate().take(np) {
-            let o = dim + 2 * NMOM + 2 * p;
-            s[1] = [out[o], out[o + 1]];
-            s[2] = [probe(zt, p, 0), probe(zt, p, 1)];
+            s[1] = [out[nm + p], out[ra + nm + p]];
+            s[2] = [probe(&zt[..], p, 0), probe(&zt[..], p, 1)];
         }
         // The PLL at the PCC (probe 0), then the grid side's blocks.
         pll_step_sampled(&self.pll, &mut self.pll_state, samples[0], t_c);
@@ -553,8 +576,8 @@ impl SwitchedDer {
         let (sn, cs) = theta_mid.sin_cos();
         let mean = |q: usize| -> [f64; 2] {
             let mk = |k: usize| {
-                let o = dim + (k * NC + q) * 2;
-                [out[o], out[o + 1]]
+                let o = n + k * NC + q;
+                [out[o], out[ra + o]]
             };
             let (m0, m1, m2) = (mk(0), mk(1), mk(2));
             // m0 - j w m1 - w^2 / 2 m2 (complex alpha + j beta).
