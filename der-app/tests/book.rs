@@ -592,7 +592,7 @@ fn every_command_and_spec_of_the_book_runs_as_stated() {
         }
         let _ = std::fs::remove_dir_all(&dir);
     }
-    tally.slowest.sort_by(|a, b| b.0.cmp(&a.0));
+    tally.slowest.sort_by_key(|e| std::cmp::Reverse(e.0));
     println!(
         "book: {} specs checked, {} commands run, {} config blocks parsed, {} manual (cargo/mdbook) blocks, {} listings",
         tally.specs,
