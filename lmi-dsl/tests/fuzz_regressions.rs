@@ -3,7 +3,7 @@
 //! the data loaders and the SDPA reader must return an error or a result,
 //! never panic, overflow the stack or allocate without bound.
 //!
-//! Each file of `tests/fuzz_regressions/{spec,data,sdpa}/` is one input; files
+//! Each file of `tests/fuzz_regressions/{spec,data,sdpa,binary}/` is one input; files
 //! listed in `EXPECTED` must also give the stated message. Runs on a thread
 //! with a 2 MiB stack (the default of test threads), so a recursion that is
 //! not bounded shows up here.
@@ -50,6 +50,14 @@ const EXPECTED: &[(&str, &str)] = &[
     ("data/nan.csv", "is not finite"),
     ("data/ragged.csv", "row 2 has 1 entries, expected 2"),
     ("data/deep.json", "recursion limit"),
+    ("binary/v73.mat", "v7.3 MAT-file (HDF5): these are not read"),
+    ("binary/huge_npy_shape.npy", "needs more entries than the file has bytes"),
+    ("binary/deep_npy_header.npy", "nested more than"),
+    ("binary/npy_header_4gb.npy", "at most 65536 are read"),
+    ("binary/mat_huge_element.mat", "declares 4294967280 bytes"),
+    ("binary/mat_zlib_garbage.mat", "is corrupt"),
+    ("binary/mat_zlib_short.mat", "inflates to 8 bytes, its tag declares 4294967280"),
+    ("binary/mat_dims_overflow.mat", "do not agree"),
 ];
 
 fn dir() -> PathBuf {
@@ -108,6 +116,24 @@ fn run_data(text: &str) -> Option<String> {
             b.map(|e| e.to_string()).unwrap_or_default()
         )),
     }
+}
+
+/// What the `binary` fuzz target does (the .npy and .mat readers); the
+/// error texts, with the reasons of variables that are not read.
+fn run_binary(bytes: &[u8]) -> Option<String> {
+    let a = lmi_dsl::data::npy::parse_npy(bytes, "fuzz.npy").err();
+    let b = match lmi_dsl::data::mat::parse_mat(bytes, "fuzz.mat") {
+        Ok(vars) => vars
+            .iter()
+            .filter_map(|(n, m)| m.as_ref().err().map(|e| format!("{n}: {e}")))
+            .collect::<Vec<_>>()
+            .join("\n"),
+        Err(e) => e.to_string(),
+    };
+    Some(format!(
+        "{}\n{b}",
+        a.map(|e| e.to_string()).unwrap_or_default()
+    ))
 }
 
 /// What the `sdpa` fuzz target does; the error text, if any.
@@ -176,6 +202,38 @@ fn spec_inputs_give_diagnostics_not_crashes() {
 #[test]
 fn data_inputs_give_errors_not_crashes() {
     run_all("data", run_data);
+}
+
+#[test]
+fn binary_inputs_give_errors_not_crashes() {
+    let handle = std::thread::Builder::new()
+        .stack_size(2 << 20)
+        .spawn(|| {
+            let list = files("binary");
+            assert!(!list.is_empty(), "no files in tests/fuzz_regressions/binary");
+            for path in list {
+                let bytes = std::fs::read(&path).unwrap_or_default();
+                let t0 = std::time::Instant::now();
+                let err = run_binary(&bytes).unwrap_or_default();
+                assert!(
+                    t0.elapsed().as_secs() < 60,
+                    "{}: took {:?}",
+                    path.display(),
+                    t0.elapsed()
+                );
+                if let Some(want) = expected(&path) {
+                    assert!(
+                        err.contains(want),
+                        "{}: expected an error containing `{want}`, got:\n{err}",
+                        path.display()
+                    );
+                }
+            }
+        })
+        .expect("spawn the test thread");
+    if let Err(e) = handle.join() {
+        std::panic::resume_unwind(e);
+    }
 }
 
 #[test]

@@ -113,8 +113,10 @@ enum Command {
 /// Data and parameters of a spec.
 #[derive(Args, Clone)]
 struct InputArgs {
-    /// `NAME=PATH` (CSV / whitespace text, or a JSON matrix) or `PATH.json`
-    /// (an object of named matrices); repeatable.
+    /// `NAME=PATH` (CSV / whitespace text, a JSON matrix, a NumPy `.npy`
+    /// array, or variable NAME of a MATLAB `.mat`), `NAME=FILE.mat:VAR`, or
+    /// `PATH.json` / `PATH.mat` (every matrix of the file, by name; MAT-files
+    /// level 5, as `save -v7` writes; v7.3/HDF5 is not read); repeatable.
     #[arg(long = "data", value_name = "NAME=PATH")]
     data: Vec<String>,
     /// `NAME=VALUE` overriding a `param`; repeatable.

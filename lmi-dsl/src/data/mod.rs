@@ -6,9 +6,15 @@
 //! - JSON: a matrix as an array of rows (`[[1, 2], [3, 4]]`, a number is
 //!   `1 x 1`), or an object of several named matrices
 //!   (`{"A": [[...]], "B": [[...]]}`).
+//! - NumPy `.npy` ([`npy`]): one array, 1-D (a column) or 2-D.
+//! - MATLAB level-5 `.mat` ([`mat`]): named matrices, as a JSON object.
 //!
 //! Errors name the file and the row and column (of the text, or of the
-//! matrix in JSON). NaN and infinities are rejected.
+//! matrix in JSON, `.npy` or `.mat`), and the variable of a `.mat`. NaN and
+//! infinities are rejected.
+
+pub mod mat;
+pub mod npy;
 
 use faer::Mat;
 use std::collections::BTreeMap;
@@ -67,7 +73,17 @@ pub enum DataError {
         name: String,
         available: String,
     },
-    #[error("`{arg}`: expected NAME=PATH (or a JSON file of named matrices)")]
+    #[error("{path}: {message}")]
+    Npy { path: String, message: String },
+    #[error("{path}: {message}")]
+    Mat { path: String, message: String },
+    #[error("{path}: variable `{name}`: {message}")]
+    MatVariable {
+        path: String,
+        name: String,
+        message: String,
+    },
+    #[error("`{arg}`: expected NAME=PATH, NAME=FILE.mat:VAR, or a JSON or MAT file of named matrices")]
     BadArgument { arg: String },
     #[error("data `{name}` is given twice ({first} and {second})")]
     Duplicate {
@@ -376,15 +392,83 @@ fn read(path: &Path) -> Result<String, DataError> {
     })
 }
 
-fn is_json(path: &Path) -> bool {
-    path.extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("json"))
+fn has_ext(path: &Path, ext: &str) -> bool {
+    path.extension().is_some_and(|e| e.eq_ignore_ascii_case(ext))
 }
 
-/// Loads one matrix: text, a JSON matrix, or entry `name` of a JSON object.
-pub fn load_matrix(name: &str, path: &Path) -> Result<Mat<f64>, DataError> {
-    let src = read(path)?;
+fn is_json(path: &Path) -> bool {
+    has_ext(path, "json")
+}
+
+fn read_bytes(path: &Path) -> Result<Vec<u8>, DataError> {
+    std::fs::read(path).map_err(|e| DataError::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })
+}
+
+/// Every matrix of a MAT-file by its variable name; a variable that is not
+/// a real numeric matrix is an error that names it.
+pub fn parse_mat_named(bytes: &[u8], path: &str) -> Result<BTreeMap<String, Mat<f64>>, DataError> {
+    let vars = mat::parse_mat(bytes, path)?;
+    if vars.is_empty() {
+        return Err(DataError::Mat {
+            path: path.into(),
+            message: "the file holds no variables".into(),
+        });
+    }
+    let mut out = BTreeMap::new();
+    for (name, m) in vars {
+        let m = m.map_err(|message| DataError::MatVariable {
+            path: path.into(),
+            name: name.clone(),
+            message: format!("{message}; bind the numeric variables one by one with NAME={path}:VAR"),
+        })?;
+        out.insert(name, m);
+    }
+    Ok(out)
+}
+
+/// Variable `var` of a MAT-file; the other variables may be of any kind.
+pub fn load_mat_variable(path: &Path, var: &str) -> Result<Mat<f64>, DataError> {
     let p = path.display().to_string();
+    let vars = mat::parse_mat(&read_bytes(path)?, &p)?;
+    let available = vars
+        .iter()
+        .map(|(n, _)| n.as_str())
+        .collect::<Vec<_>>()
+        .join(", ");
+    let Some((_, m)) = vars.into_iter().find(|(n, _)| n == var) else {
+        return Err(DataError::MissingName {
+            path: p,
+            name: var.into(),
+            available,
+        });
+    };
+    m.map_err(|message| DataError::MatVariable {
+        path: p,
+        name: var.into(),
+        message,
+    })
+}
+
+/// `FILE.mat:VAR` as (FILE.mat, VAR); `None` for any other path.
+fn mat_variable(path: &str) -> Option<(&str, &str)> {
+    let (file, var) = path.rsplit_once(':')?;
+    (has_ext(Path::new(file), "mat") && !var.is_empty()).then_some((file, var))
+}
+
+/// Loads one matrix: text, a JSON matrix, entry `name` of a JSON object, a
+/// `.npy` array, or variable `name` of a `.mat` file.
+pub fn load_matrix(name: &str, path: &Path) -> Result<Mat<f64>, DataError> {
+    let p = path.display().to_string();
+    if has_ext(path, "npy") {
+        return npy::parse_npy(&read_bytes(path)?, &p);
+    }
+    if has_ext(path, "mat") {
+        return load_mat_variable(path, name);
+    }
+    let src = read(path)?;
     if !is_json(path) {
         return parse_text(&src, &p);
     }
@@ -410,14 +494,26 @@ enum Loaded {
 
 fn load_arg(arg: &str) -> Loaded {
     match arg.split_once('=') {
-        Some((name, path)) if !name.is_empty() && !path.is_empty() => Loaded::One(
-            name.to_string(),
-            path.to_string(),
-            load_matrix(name, Path::new(path)),
-        ),
+        Some((name, path)) if !name.is_empty() && !path.is_empty() => {
+            let m = match mat_variable(path) {
+                Some((file, var)) if !Path::new(path).exists() => {
+                    load_mat_variable(Path::new(file), var)
+                }
+                _ => load_matrix(name, Path::new(path)),
+            };
+            Loaded::One(name.to_string(), path.to_string(), m)
+        }
         Some(_) => Loaded::Bad(arg.to_string()),
         None => {
             let path = Path::new(arg);
+            if has_ext(path, "mat") {
+                return Loaded::Many(
+                    arg.to_string(),
+                    read_bytes(path)
+                        .and_then(|b| parse_mat_named(&b, arg))
+                        .map(JsonData::Named),
+                );
+            }
             if !is_json(path) {
                 return Loaded::Bad(arg.to_string());
             }
@@ -439,6 +535,7 @@ fn load_all(args: &[String]) -> Vec<Loaded> {
         .iter()
         .filter_map(|a| {
             let p = a.split_once('=').map_or(a.as_str(), |(_, p)| p);
+            let p = mat_variable(p).map_or(p, |(f, _)| f);
             std::fs::metadata(p).ok().map(|m| m.len())
         })
         .sum();
@@ -469,8 +566,9 @@ fn load_all(args: &[String]) -> Vec<Loaded> {
     out
 }
 
-/// Loads the `--data` arguments: `NAME=PATH` (one matrix) or `PATH.json`
-/// (every matrix of a JSON object). A name given twice is an error. Big
+/// Loads the `--data` arguments: `NAME=PATH` (one matrix; variable NAME of
+/// a `.mat`), `NAME=FILE.mat:VAR` (variable VAR), or `PATH.json` /
+/// `PATH.mat` (every matrix of the file, by name). A name given twice is an error. Big
 /// files are read in parallel; errors come in the order of the arguments.
 pub fn load_data_args(args: &[String]) -> Result<BTreeMap<String, Mat<f64>>, Vec<DataError>> {
     let mut out: BTreeMap<String, (Mat<f64>, String)> = BTreeMap::new();
