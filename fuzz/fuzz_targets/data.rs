@@ -1,5 +1,6 @@
 //! Data loaders: lmi-dsl's text (CSV/whitespace) and JSON matrices, and
-//! der-app's data-set CSV, all on the same bytes.
+//! der-app's data-set CSV (and read through a column map), all on the same
+//! bytes.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 
@@ -16,5 +17,13 @@ fuzz_target!(|data: &[u8]| {
         let again = der_app::data::csv::to_csv_string(&ds);
         let back = der_app::data::csv::parse_data_set(&again, "again.csv");
         assert!(back.is_ok(), "{:?}", back.err());
+    }
+    // The user's own columns, through a column map with unit scales.
+    let map = der_app::data::columns::ColumnMap::from_flags(&[
+        "t=time:1e-3,i_od=Id:1e-3,i_oq=Iq,delta=theta".to_string(),
+    ])
+    .expect("a valid map");
+    if let Ok(m) = der_app::data::columns::parse_mapped_csv(text, "fuzz.csv", &map, None) {
+        assert!(m.data.samples.len() >= der_app::data::csv::MIN_SAMPLES);
     }
 });

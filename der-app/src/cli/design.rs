@@ -21,13 +21,33 @@ Every design also reports the robustness margin: the largest multiple of DR for 
 program still passes its check (bisection), next to the required bound and the data's lower
 bound.";
 
+/// The column map, as `der design --help` and `der inspect --help` give it.
+pub const COLUMNS_HELP: &str = "The user's own data (--columns, or a [columns] section of --config):
+  --columns KEY=NAME[:SCALE],...   which column of the file is which column of a data set,
+                                   and the factor to SI units (SI value = file value x SCALE)
+  keys: t, i_od, i_oq, delta, v_s, omega_s, di_od, di_oq, ddelta (derivatives)
+  e.g.  --columns t=time:1e-3,i_od=Id:1e-3,i_oq=Iq:1e-3,delta=theta,v_s=Vs,omega_s=w
+        (time in ms, currents in mA); --columns overrides the [columns] entries key by key.
+  A key left out is looked for under its standard header (`i_od [A]`) or bare key (`i_od`).
+  Without the three derivative columns the derivatives are estimated by central differences
+  (the first and last samples dropped; a design is then at most conditional). Unmapped
+  columns are ignored and listed. `# xe = ...` / `# ue = ...` lines (SI units) give the
+  equilibrium; without them the configuration's set-point is used, and said so.
+  .npy: a 2-D array, one row per sample, columns by 0-based index (--columns t=0,i_od=1,...).
+  .mat: one vector variable per column, by name; variables xe and ue give the equilibrium.";
+
 /// `der design`.
 #[derive(Debug, clap::Args)]
-#[command(after_help = LEVELS_HELP)]
+#[command(after_help = format!("{LEVELS_HELP}\n\n{COLUMNS_HELP}"))]
 pub struct DesignArgs {
-    /// The data set (CSV written by `der collect`, or the user's own in that format).
+    /// The data set: CSV written by `der collect`, or the user's own CSV,
+    /// `.npy` or `.mat` read through --columns / a [columns] config section.
     #[arg(long, value_name = "FILE")]
     pub data: PathBuf,
+    /// Column map of the user's own file: KEY=NAME or KEY=NAME:SCALE,
+    /// comma-separated (repeatable); e.g. `t=time:1e-3,i_od=Id,i_oq=Iq`.
+    #[arg(long, value_name = "KEY=NAME[:SCALE],...")]
+    pub columns: Vec<String>,
     /// A spec of one's own instead of the built-in program (20); it must
     /// declare data X1, X0, U0 and `output K`.
     #[arg(long, value_name = "FILE", conflicts_with_all = ["decay", "kmax"])]

@@ -92,9 +92,15 @@ pub enum Command {
 
 /// `der inspect`.
 #[derive(Debug, Args)]
+#[command(after_help = design::COLUMNS_HELP)]
 pub struct InspectArgs {
-    /// The data set file.
+    /// The data set file: der's CSV, or the user's own CSV, `.npy` or
+    /// `.mat` read through --columns / a [columns] config section.
     pub file: PathBuf,
+    /// Column map of the user's own file: KEY=NAME or KEY=NAME:SCALE,
+    /// comma-separated (repeatable); e.g. `t=time:1e-3,i_od=Id,i_oq=Iq`.
+    #[arg(long, value_name = "KEY=NAME[:SCALE],...")]
+    pub columns: Vec<String>,
 }
 
 /// `der equilibrium`.
@@ -537,12 +543,16 @@ pub fn run(cli: &Cli) -> Result<Outcome, CliError> {
         Command::Report(a) => run_report(cli, a, None),
         Command::Demo(a) => run_report(cli, a, Some("out/demo")),
         Command::Inspect(a) => {
-            let data = read_data_set(&a.file)?;
+            let cfg = load_config(&cli.config)?;
+            let (data, notes) = read_user_data(&cfg, &a.file, &a.columns)?;
             let mut s = format!(
                 "{}: {} samples, valid\n",
                 a.file.display(),
                 data.samples.len()
             );
+            for n in &notes {
+                s.push_str(&format!("{n}\n"));
+            }
             for (k, v) in &data.meta {
                 s.push_str(&format!("{k} = {v}\n"));
             }
@@ -780,12 +790,35 @@ fn run_simulate(cli: &Cli, a: &SimulateArgs) -> Result<Outcome, CliError> {
     })
 }
 
+/// The data set of a file: der's own CSV format, or, with a column map
+/// (`--columns`, the config's `[columns]`) or a `.npy`/`.mat` file, the
+/// user's own columns ([`crate::data::columns`]); with what the reader did.
+pub fn read_user_data(
+    cfg: &Config,
+    path: &Path,
+    columns: &[String],
+) -> Result<(crate::data::DataSet, Vec<String>), CliError> {
+    use crate::data::columns::{read_mapped, ColumnMap};
+    let map = ColumnMap::from_config(&cfg.columns)
+        .map_err(|m| arg_err("--config", m))?
+        .overlay(ColumnMap::from_flags(columns).map_err(|m| arg_err("--columns", m))?);
+    let binary = path.extension().is_some_and(|e| {
+        e.eq_ignore_ascii_case("npy") || e.eq_ignore_ascii_case("mat")
+    });
+    if map.is_empty() && !binary {
+        return Ok((read_data_set(path)?, Vec::new()));
+    }
+    let eq = equilibrium::from_currents(&cfg.plant, cfg.setpoint.i_d, cfg.setpoint.i_q).ok();
+    let m = read_mapped(path, &map, eq)?;
+    Ok((m.data, m.notes))
+}
+
 fn run_design(cli: &Cli, a: &design::DesignArgs) -> Result<Outcome, CliError> {
     let cfg = load_config(&cli.config)?;
     let options = a
         .options(&cfg.plant)
         .map_err(|e| arg_err("der design", e))?;
-    let set = read_data_set(&a.data)?;
+    let (set, notes) = read_user_data(&cfg, &a.data, &a.columns)?;
     let form = crate::design::certify::data_form_of(&set)
         .map_err(|e| arg_err("--data", format!("{}: {e}", a.data.display())))?;
     let data = crate::data::experiment::DesignData::from_data_set(&set, &cfg.plant);
@@ -820,6 +853,9 @@ fn run_design(cli: &Cli, a: &design::DesignArgs) -> Result<Outcome, CliError> {
                 serde_json::json!(cert.level == crate::design::certify::Level::Certified),
             );
             obj.insert("level".into(), serde_json::json!(cert.level));
+            if !notes.is_empty() {
+                obj.insert("data_notes".into(), serde_json::json!(notes));
+            }
             obj.insert(
                 "certificate".into(),
                 serde_json::json!({
@@ -837,7 +873,12 @@ fn run_design(cli: &Cli, a: &design::DesignArgs) -> Result<Outcome, CliError> {
         }
         format!("{j}\n")
     } else {
-        format!("{}{}", crate::report::format::design(o), cert.describe())
+        let data_notes: String = notes.iter().map(|n| format!("data: {n}\n")).collect();
+        format!(
+            "{data_notes}{}{}",
+            crate::report::format::design(o),
+            cert.describe()
+        )
     };
     Ok(Outcome {
         stdout,

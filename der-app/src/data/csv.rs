@@ -57,6 +57,14 @@ pub enum DataError {
         /// What is wrong.
         message: String,
     },
+    /// A problem with a file read through a column map, not at a line.
+    #[error("{origin}: {message}")]
+    Mapped {
+        /// File name.
+        origin: String,
+        /// What is wrong (with its row, column or variable).
+        message: String,
+    },
 }
 
 /// Column names with units, in file order.
@@ -189,6 +197,16 @@ fn parse_vector<const N: usize>(
     Ok(out)
 }
 
+/// [`parse_vector`] for the column-map reader.
+pub(crate) fn parse_vector_at<const N: usize>(
+    value: &str,
+    origin: &str,
+    line: usize,
+    key: &str,
+) -> Result<[f64; N], DataError> {
+    parse_vector::<N>(value, &Origin(origin), line, key)
+}
+
 /// The `#` block before the header: the equilibrium and the metadata.
 struct Preamble {
     xe: [f64; N_STATES],
@@ -222,7 +240,7 @@ fn parse_preamble(text: &str, origin: &Origin) -> Result<Preamble, DataError> {
                 ln,
                 None,
                 None,
-                format!("comment is not `key = value`: `{line}`"),
+                format!("comment is not `key = value`: `{line}` (a file of one's own format: map its columns with --columns or a [columns] section, see `der design --help`)"),
             ));
         };
         let (key, value) = (key.trim(), value.trim());
@@ -450,7 +468,10 @@ fn check_header(
                 hl,
                 None,
                 Some(f),
-                format!("column {} should be `{e}`", i + 1),
+                format!(
+                    "column {} should be `{e}` (a file of other column names, order or units: map them with --columns or a [columns] section, see `der design --help`)",
+                    i + 1
+                ),
             ));
         }
     }

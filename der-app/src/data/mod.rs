@@ -10,6 +10,7 @@
 //! U0 = [u(t_1) - ue ... u(t_T) - ue] (m x T)
 //! ```
 
+pub mod columns;
 pub mod csv;
 pub mod derivative;
 pub mod experiment;

@@ -466,6 +466,11 @@ pub struct Config {
     /// Declared ranges of the plant parameters and the noise bound: what a
     /// derived remainder bound, hence a certificate, rests on.
     pub prior: PriorParams,
+    /// Column map of the user's own data files (`der design`, `der
+    /// inspect`): key -> `NAME` or `NAME:SCALE`, as `--columns` (see
+    /// [`crate::data::columns`]). Empty: der's own format.
+    #[serde(skip_serializing_if = "std::collections::BTreeMap::is_empty")]
+    pub columns: std::collections::BTreeMap<String, String>,
 }
 
 /// Most data samples T an experiment may ask for (the design's LMI is
