@@ -35,7 +35,11 @@ const A: [[f64; 3]; 2] = [[1.0, 2.0, 3.0], [4.0, 5.0, 6.5]];
 #[test]
 fn npy_float64_c_and_fortran_order_read_the_same_matrix() {
     for f in ["a_f8_c.npy", "a_f8_fortran.npy"] {
-        assert_eq!(rows(&load(f).unwrap()), A.map(|r| r.to_vec()).to_vec(), "{f}");
+        assert_eq!(
+            rows(&load(f).unwrap()),
+            A.map(|r| r.to_vec()).to_vec(),
+            "{f}"
+        );
     }
 }
 
@@ -83,7 +87,7 @@ fn npy_errors_name_the_file_and_what_is_wrong() {
 /// A .npy preamble and header around `data`.
 fn npy_bytes(header: &str, data: &[u8]) -> Vec<u8> {
     let mut h = header.to_string();
-    while (10 + h.len() + 1) % 64 != 0 {
+    while !(10 + h.len() + 1).is_multiple_of(64) {
         h.push(' ');
     }
     h.push('\n');
@@ -101,25 +105,43 @@ fn hand_built_npy_files_give_errors_not_panics() {
         (b"not numpy".to_vec(), "not a NumPy .npy file"),
         (b"\x93NUMPY\x01".to_vec(), "truncated"),
         (b"\x93NUMPY\x09\x00\x10\x00".to_vec(), "version 9.0"),
-        (b"\x93NUMPY\x01\x00\xff\x00{}".to_vec(), "truncated: the header"),
         (
-            npy_bytes("{'descr': '<f8', 'fortran_order': False, 'shape': (4294967296, 4294967296, 16), }", &ones),
+            b"\x93NUMPY\x01\x00\xff\x00{}".to_vec(),
+            "truncated: the header",
+        ),
+        (
+            npy_bytes(
+                "{'descr': '<f8', 'fortran_order': False, 'shape': (4294967296, 4294967296, 16), }",
+                &ones,
+            ),
             "needs more entries than the file has bytes",
         ),
         (
-            npy_bytes("{'descr': '<f8', 'fortran_order': False, 'shape': (2, 2), }", &ones[..24]),
+            npy_bytes(
+                "{'descr': '<f8', 'fortran_order': False, 'shape': (2, 2), }",
+                &ones[..24],
+            ),
             "needs 32 bytes of data, the file has 24",
         ),
         (
-            npy_bytes("{'descr': '<f8', 'fortran_order': False, 'shape': (3,), }", &ones),
+            npy_bytes(
+                "{'descr': '<f8', 'fortran_order': False, 'shape': (3,), }",
+                &ones,
+            ),
             "8 bytes after the data",
         ),
         (
-            npy_bytes("{'descr': '<M8[s]', 'fortran_order': False, 'shape': (4,), }", &ones),
+            npy_bytes(
+                "{'descr': '<M8[s]', 'fortran_order': False, 'shape': (4,), }",
+                &ones,
+            ),
             "dtype `<M8[s]` is not supported",
         ),
         (
-            npy_bytes("{'descr': [('a', '<f8')], 'fortran_order': False, 'shape': (4,), }", &ones),
+            npy_bytes(
+                "{'descr': [('a', '<f8')], 'fortran_order': False, 'shape': (4,), }",
+                &ones,
+            ),
             "structured",
         ),
         (
@@ -127,28 +149,50 @@ fn hand_built_npy_files_give_errors_not_panics() {
             "one `'shape': (...)` entry",
         ),
         (
-            npy_bytes(&format!("{{'descr': {}'<f8'{}, 'shape': (4,)}}", "[".repeat(5000), "]".repeat(5000)), &ones),
+            npy_bytes(
+                &format!(
+                    "{{'descr': {}'<f8'{}, 'shape': (4,)}}",
+                    "[".repeat(5000),
+                    "]".repeat(5000)
+                ),
+                &ones,
+            ),
             "nested more than",
         ),
         (
-            npy_bytes("{'descr': '<f8', 'fortran_order': 'yes', 'shape': (4,), }", &ones),
+            npy_bytes(
+                "{'descr': '<f8', 'fortran_order': 'yes', 'shape': (4,), }",
+                &ones,
+            ),
             "not a valid .npy header",
         ),
         (
-            npy_bytes("{'descr': '<i8', 'fortran_order': False, 'shape': (1,), }", &i64::MAX.to_le_bytes()),
+            npy_bytes(
+                "{'descr': '<i8', 'fortran_order': False, 'shape': (1,), }",
+                &i64::MAX.to_le_bytes(),
+            ),
             "beyond 2^53",
         ),
         (
-            npy_bytes("{'descr': '<f8', 'fortran_order': False, 'shape': (0, 3), }", &[]),
+            npy_bytes(
+                "{'descr': '<f8', 'fortran_order': False, 'shape': (0, 3), }",
+                &[],
+            ),
             "empty",
         ),
     ];
     for (bytes, want) in cases {
         let e = npy::parse_npy(&bytes, "x.npy").unwrap_err().to_string();
-        assert!(e.starts_with("x.npy: ") && e.contains(want), "want `{want}`, got: {e}");
+        assert!(
+            e.starts_with("x.npy: ") && e.contains(want),
+            "want `{want}`, got: {e}"
+        );
     }
     let ok = npy::parse_npy(
-        &npy_bytes("{'descr': '<f8', 'fortran_order': True, 'shape': (2, 2), }", &ones),
+        &npy_bytes(
+            "{'descr': '<f8', 'fortran_order': True, 'shape': (2, 2), }",
+            &ones,
+        ),
         "x.npy",
     )
     .unwrap();
@@ -159,7 +203,7 @@ fn hand_built_npy_files_give_errors_not_panics() {
 fn mat_files_bind_every_matrix_by_name_compressed_or_not() {
     for f in ["named.mat", "named_z.mat"] {
         let p = fixture(f).display().to_string();
-        let m = load_data_args(&[p.clone()]).unwrap_or_else(|e| panic!("{f}: {e:?}"));
+        let m = load_data_args(std::slice::from_ref(&p)).unwrap_or_else(|e| panic!("{f}: {e:?}"));
         assert_eq!(
             m.keys().cloned().collect::<Vec<_>>(),
             ["A", "B", "k", "n"],
@@ -197,11 +241,8 @@ fn mat_variables_of_other_kinds_are_named_in_errors() {
     }
     // The whole file: the first variable that is not a numeric matrix is
     // an error naming it (nothing is dropped silently).
-    let e = load_data_args(&[p.clone()]).unwrap_err()[0].to_string();
-    assert!(
-        e.contains("variable `") && e.contains(":VAR"),
-        "{e}"
-    );
+    let e = load_data_args(std::slice::from_ref(&p)).unwrap_err()[0].to_string();
+    assert!(e.contains("variable `") && e.contains(":VAR"), "{e}");
     let e = load_data_args(&[format!("M={p}:nothere")]).unwrap_err()[0].to_string();
     assert!(
         e.contains("no matrix named `nothere`") && e.contains("A, label"),
@@ -212,8 +253,13 @@ fn mat_variables_of_other_kinds_are_named_in_errors() {
         e.contains("variable `A`") && e.contains("row 1, column 3: inf is not finite"),
         "{e}"
     );
-    let e = load_matrix("T", &fixture("bad_3d.mat")).unwrap_err().to_string();
-    assert!(e.contains("variable `T`") && e.contains("3-D array (2x2x2)"), "{e}");
+    let e = load_matrix("T", &fixture("bad_3d.mat"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("variable `T`") && e.contains("3-D array (2x2x2)"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -223,7 +269,9 @@ fn mat_v73_and_other_files_are_refused_clearly() {
         e.contains("v7.3") && e.contains("not read") && e.contains("-v7"),
         "{e}"
     );
-    let e = mat::parse_mat(b"\x89HDF\r\n\x1a\n", "h.mat").unwrap_err().to_string();
+    let e = mat::parse_mat(b"\x89HDF\r\n\x1a\n", "h.mat")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("v7.3"), "{e}");
     let e = mat::parse_mat(b"1 2 3\n", "t.mat").unwrap_err().to_string();
     assert!(e.contains("not a MATLAB level-5 MAT-file"), "{e}");
@@ -238,7 +286,10 @@ fn written_mat_files_read_back_exactly() {
         assert_eq!(vars.len(), 2);
         assert_eq!(vars[0].0, "M");
         assert_eq!(rows(vars[0].1.as_ref().unwrap()), rows(&m));
-        assert_eq!(rows(vars[1].1.as_ref().unwrap()), rows(&m.transpose().to_owned()));
+        assert_eq!(
+            rows(vars[1].1.as_ref().unwrap()),
+            rows(&m.transpose().to_owned())
+        );
     }
 }
 
@@ -308,7 +359,7 @@ fn hand_built_mat_elements() {
         dims.extend_from_slice(&w(2));
         el(&mut content, 5, &dims, be);
         // The name in the small element format: 2 bytes, type miINT8.
-        let small = if be { (2u32 << 16) | 1 } else { (2u32 << 16) | 1 };
+        let small = (2u32 << 16) | 1; // the same word in either byte order
         content.extend_from_slice(&w(small));
         content.extend_from_slice(b"Ab\0\0");
         // Doubles stored as uint8.
@@ -328,7 +379,10 @@ fn hand_built_mat_elements() {
         el(&mut bad, 2, &[1, 2, 3], be);
         let mut file = header(if be { b"MI" } else { b"IM" });
         el(&mut file, 14, &bad, be);
-        let e = mat::parse_mat(&file, "h.mat").unwrap()[0].1.clone().unwrap_err();
+        let e = mat::parse_mat(&file, "h.mat").unwrap()[0]
+            .1
+            .clone()
+            .unwrap_err();
         assert!(e.contains("dimensions 2x2 and 3 stored entries"), "{e}");
     }
 }

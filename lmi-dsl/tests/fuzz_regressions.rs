@@ -51,12 +51,18 @@ const EXPECTED: &[(&str, &str)] = &[
     ("data/ragged.csv", "row 2 has 1 entries, expected 2"),
     ("data/deep.json", "recursion limit"),
     ("binary/v73.mat", "v7.3 MAT-file (HDF5): these are not read"),
-    ("binary/huge_npy_shape.npy", "needs more entries than the file has bytes"),
+    (
+        "binary/huge_npy_shape.npy",
+        "needs more entries than the file has bytes",
+    ),
     ("binary/deep_npy_header.npy", "nested more than"),
     ("binary/npy_header_4gb.npy", "at most 65536 are read"),
     ("binary/mat_huge_element.mat", "declares 4294967280 bytes"),
     ("binary/mat_zlib_garbage.mat", "is corrupt"),
-    ("binary/mat_zlib_short.mat", "inflates to 8 bytes, its tag declares 4294967280"),
+    (
+        "binary/mat_zlib_short.mat",
+        "inflates to 8 bytes, its tag declares 4294967280",
+    ),
     ("binary/mat_dims_overflow.mat", "do not agree"),
 ];
 
@@ -210,7 +216,10 @@ fn binary_inputs_give_errors_not_crashes() {
         .stack_size(2 << 20)
         .spawn(|| {
             let list = files("binary");
-            assert!(!list.is_empty(), "no files in tests/fuzz_regressions/binary");
+            assert!(
+                !list.is_empty(),
+                "no files in tests/fuzz_regressions/binary"
+            );
             for path in list {
                 let bytes = std::fs::read(&path).unwrap_or_default();
                 let t0 = std::time::Instant::now();

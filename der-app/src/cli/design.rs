@@ -22,7 +22,8 @@ program still passes its check (bisection), next to the required bound and the d
 bound.";
 
 /// The column map, as `der design --help` and `der inspect --help` give it.
-pub const COLUMNS_HELP: &str = "The user's own data (--columns, or a [columns] section of --config):
+pub const COLUMNS_HELP: &str =
+    "The user's own data (--columns, or a [columns] section of --config):
   --columns KEY=NAME[:SCALE],...   which column of the file is which column of a data set,
                                    and the factor to SI units (SI value = file value x SCALE)
   keys: t, i_od, i_oq, delta, v_s, omega_s, di_od, di_oq, ddelta (derivatives)

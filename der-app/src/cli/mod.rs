@@ -802,9 +802,9 @@ pub fn read_user_data(
     let map = ColumnMap::from_config(&cfg.columns)
         .map_err(|m| arg_err("--config", m))?
         .overlay(ColumnMap::from_flags(columns).map_err(|m| arg_err("--columns", m))?);
-    let binary = path.extension().is_some_and(|e| {
-        e.eq_ignore_ascii_case("npy") || e.eq_ignore_ascii_case("mat")
-    });
+    let binary = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("npy") || e.eq_ignore_ascii_case("mat"));
     if map.is_empty() && !binary {
         return Ok((read_data_set(path)?, Vec::new()));
     }

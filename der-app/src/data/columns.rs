@@ -69,9 +69,7 @@ fn key_index(key: &str) -> Option<usize> {
         .or_else(|| names.iter().position(|n| n == k))
         .or_else(|| {
             // `d(i_od)/dt` without the unit.
-            names
-                .iter()
-                .position(|n| n.split(" [").next() == Some(k))
+            names.iter().position(|n| n.split(" [").next() == Some(k))
         })
 }
 
@@ -268,7 +266,10 @@ fn resolve(
             }
         }
     }
-    let given = cols[FIRST_DERIVATIVE..].iter().filter(|c| c.is_some()).count();
+    let given = cols[FIRST_DERIVATIVE..]
+        .iter()
+        .filter(|c| c.is_some())
+        .count();
     if given != 0 && given != 3 {
         let missing: Vec<&str> = (FIRST_DERIVATIVE..9)
             .filter(|&i| cols[i].is_none())
@@ -306,7 +307,13 @@ struct Table {
     meta: Vec<(String, String)>,
 }
 
-fn invalid(origin: &str, line: usize, row: Option<usize>, column: Option<&str>, message: String) -> DataError {
+fn invalid(
+    origin: &str,
+    line: usize,
+    row: Option<usize>,
+    column: Option<&str>,
+    message: String,
+) -> DataError {
     DataError::Invalid {
         origin: origin.to_string(),
         line,
@@ -346,10 +353,20 @@ fn preamble(
         let c = c.trim();
         match c.split_once('=') {
             Some((k, v)) if k.trim() == "xe" => {
-                xe = Some(super::csv::parse_vector_at::<N_STATES>(v.trim(), origin, line, "xe")?)
+                xe = Some(super::csv::parse_vector_at::<N_STATES>(
+                    v.trim(),
+                    origin,
+                    line,
+                    "xe",
+                )?)
             }
             Some((k, v)) if k.trim() == "ue" => {
-                ue = Some(super::csv::parse_vector_at::<N_INPUTS>(v.trim(), origin, line, "ue")?)
+                ue = Some(super::csv::parse_vector_at::<N_INPUTS>(
+                    v.trim(),
+                    origin,
+                    line,
+                    "ue",
+                )?)
             }
             Some((k, v)) => meta.push((k.trim().to_string(), v.trim().to_string())),
             None if c.is_empty() || l == super::csv::MAGIC => {}
@@ -368,7 +385,7 @@ fn read_csv(text: &str, origin: &str, map: &ColumnMap) -> Result<(Table, Vec<Str
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(false)
         .flexible(true)
-        .from_reader(text[at..].as_bytes());
+        .from_reader(&text.as_bytes()[at..]);
     let mut record = csv::StringRecord::new();
     let line_of = |r: &csv::StringRecord| r.position().map_or(hl, |p| hl + p.line() as usize - 1);
     let csv_err = |e: csv::Error| {
@@ -379,8 +396,15 @@ fn read_csv(text: &str, origin: &str, map: &ColumnMap) -> Result<(Table, Vec<Str
         return Err(invalid(origin, hl, None, None, "no header line".into()));
     }
     let names: Vec<String> = record.iter().map(|s| s.trim().to_string()).collect();
-    let r = resolve(&names, map, origin, "column", "")
-        .map_err(|m| invalid(origin, line_of(&record), None, None, m.trim_start_matches(&format!("{origin}: ")).to_string()))?;
+    let r = resolve(&names, map, origin, "column", "").map_err(|m| {
+        invalid(
+            origin,
+            line_of(&record),
+            None,
+            None,
+            m.trim_start_matches(&format!("{origin}: ")).to_string(),
+        )
+    })?;
     let mut values: [Vec<f64>; 9] = Default::default();
     let mut lines = Vec::new();
     let mut row = 0;
@@ -393,7 +417,11 @@ fn read_csv(text: &str, origin: &str, map: &ColumnMap) -> Result<(Table, Vec<Str
                 ln,
                 Some(row),
                 None,
-                format!("{} fields, expected {} (as in the header)", record.len(), names.len()),
+                format!(
+                    "{} fields, expected {} (as in the header)",
+                    record.len(),
+                    names.len()
+                ),
             ));
         }
         for (i, c) in r.cols.iter().enumerate() {
@@ -407,7 +435,13 @@ fn read_csv(text: &str, origin: &str, map: &ColumnMap) -> Result<(Table, Vec<Str
                 .parse()
                 .map_err(|_| invalid(origin, ln, Some(row), col, format!("not a number: `{f}`")))?;
             if !x.is_finite() {
-                return Err(invalid(origin, ln, Some(row), col, format!("value is not finite: `{f}`")));
+                return Err(invalid(
+                    origin,
+                    ln,
+                    Some(row),
+                    col,
+                    format!("value is not finite: `{f}`"),
+                ));
             }
             values[i].push(x * scale);
         }
@@ -444,14 +478,22 @@ fn notes_of(r: &Resolved, names: &[String]) -> Vec<String> {
         .collect();
     notes.push(format!("columns: {}", mapped.join(", ")));
     if !r.ignored.is_empty() {
-        notes.push(format!("ignored columns (not mapped): {}", r.ignored.join(", ")));
+        notes.push(format!(
+            "ignored columns (not mapped): {}",
+            r.ignored.join(", ")
+        ));
     }
     notes
 }
 
 /// Reads a 2-D `.npy` array, one row per sample, columns named by index.
-fn read_npy(bytes: &[u8], origin: &str, map: &ColumnMap) -> Result<(Table, Vec<String>), DataError> {
-    let m = lmi_dsl::data::npy::parse_npy(bytes, origin).map_err(|e| plain(origin, strip(&e.to_string(), origin)))?;
+fn read_npy(
+    bytes: &[u8],
+    origin: &str,
+    map: &ColumnMap,
+) -> Result<(Table, Vec<String>), DataError> {
+    let m = lmi_dsl::data::npy::parse_npy(bytes, origin)
+        .map_err(|e| plain(origin, strip(&e.to_string(), origin)))?;
     let names: Vec<String> = (0..m.ncols()).map(|j| j.to_string()).collect();
     let r = resolve(
         &names,
@@ -483,8 +525,13 @@ fn read_npy(bytes: &[u8], origin: &str, map: &ColumnMap) -> Result<(Table, Vec<S
 /// Reads a `.mat` file whose variables are the columns (vectors of one
 /// length T); `xe` (3 entries) and `ue` (2 entries) variables give the
 /// equilibrium when present.
-fn read_mat(bytes: &[u8], origin: &str, map: &ColumnMap) -> Result<(Table, Vec<String>), DataError> {
-    let vars = lmi_dsl::data::mat::parse_mat(bytes, origin).map_err(|e| plain(origin, strip(&e.to_string(), origin)))?;
+fn read_mat(
+    bytes: &[u8],
+    origin: &str,
+    map: &ColumnMap,
+) -> Result<(Table, Vec<String>), DataError> {
+    let vars = lmi_dsl::data::mat::parse_mat(bytes, origin)
+        .map_err(|e| plain(origin, strip(&e.to_string(), origin)))?;
     let names: Vec<String> = vars.iter().map(|(n, _)| n.clone()).collect();
     let r = resolve(&names, map, origin, "variable", "")
         .map_err(|e| plain(origin, strip(&e, origin)))?;
@@ -538,7 +585,10 @@ fn read_mat(bytes: &[u8], origin: &str, map: &ColumnMap) -> Result<(Table, Vec<S
             )),
             Some((_, Ok(m))) => Err(plain(
                 origin,
-                format!("variable `{n}` has {} entries, the equilibrium needs {k}", m.nrows() * m.ncols()),
+                format!(
+                    "variable `{n}` has {} entries, the equilibrium needs {k}",
+                    m.nrows() * m.ncols()
+                ),
             )),
             Some((_, Err(why))) => Err(plain(origin, format!("variable `{n}`: {why}"))),
         }
@@ -551,7 +601,10 @@ fn read_mat(bytes: &[u8], origin: &str, map: &ColumnMap) -> Result<(Table, Vec<S
         .filter(|n| !(n.as_str() == "xe" && xe.is_some() || n.as_str() == "ue" && ue.is_some()))
         .cloned()
         .collect();
-    let r = Resolved { cols: r.cols, ignored };
+    let r = Resolved {
+        cols: r.cols,
+        ignored,
+    };
     let notes = notes_of(&r, &names);
     Ok((
         Table {

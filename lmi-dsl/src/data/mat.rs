@@ -147,40 +147,43 @@ fn numbers(kind: u32, data: &[u8], e: Endian) -> Result<Vec<f64>, String> {
         MI_DOUBLE | MI_INT64 | MI_UINT64 => 8,
         _ => return Err(format!("its data have the non-numeric type {kind}")),
     };
-    if data.len() % size != 0 {
+    if !data.len().is_multiple_of(size) {
         return Err(format!(
             "its data have {} bytes, not a whole number of {size}-byte entries",
             data.len()
         ));
     }
-    let mut out = Vec::with_capacity(data.len() / size);
-    for c in data.chunks_exact(size) {
-        let v = match kind {
-            MI_INT8 => f64::from(c[0] as i8),
-            MI_UINT8 => f64::from(c[0]),
-            MI_INT16 => f64::from(e.u16(c) as i16),
-            MI_UINT16 => f64::from(e.u16(c)),
-            MI_INT32 => f64::from(e.u32(c) as i32),
-            MI_UINT32 => f64::from(e.u32(c)),
-            MI_SINGLE => f64::from(f32::from_bits(e.u32(c))),
-            MI_DOUBLE => f64::from_bits(e.u64(c)),
-            MI_INT64 => {
-                let v = e.u64(c) as i64;
-                if v.unsigned_abs() > EXACT_INT {
-                    return Err(format!("entry {} is an integer beyond 2^53 in magnitude, which a 64-bit float does not hold exactly", out.len() + 1));
-                }
-                v as f64
-            }
-            _ => {
+    let chunks = data.chunks_exact(size);
+    // One loop per type (the type is matched once, not per entry).
+    let out: Vec<f64> = match kind {
+        MI_INT8 => chunks.map(|c| f64::from(c[0] as i8)).collect(),
+        MI_UINT8 => chunks.map(|c| f64::from(c[0])).collect(),
+        MI_INT16 => chunks.map(|c| f64::from(e.u16(c) as i16)).collect(),
+        MI_UINT16 => chunks.map(|c| f64::from(e.u16(c))).collect(),
+        MI_INT32 => chunks.map(|c| f64::from(e.u32(c) as i32)).collect(),
+        MI_UINT32 => chunks.map(|c| f64::from(e.u32(c))).collect(),
+        MI_SINGLE => chunks
+            .map(|c| f64::from(f32::from_bits(e.u32(c))))
+            .collect(),
+        MI_DOUBLE => chunks.map(|c| f64::from_bits(e.u64(c))).collect(),
+        _ => {
+            let signed = kind == MI_INT64;
+            let mut out = Vec::with_capacity(data.len() / size);
+            for c in chunks {
                 let v = e.u64(c);
-                if v > EXACT_INT {
+                let (mag, x) = if signed {
+                    ((v as i64).unsigned_abs(), v as i64 as f64)
+                } else {
+                    (v, v as f64)
+                };
+                if mag > EXACT_INT {
                     return Err(format!("entry {} is an integer beyond 2^53 in magnitude, which a 64-bit float does not hold exactly", out.len() + 1));
                 }
-                v as f64
+                out.push(x);
             }
-        };
-        out.push(v);
-    }
+            out
+        }
+    };
     Ok(out)
 }
 
@@ -208,7 +211,7 @@ fn matrix(data: &[u8], at: usize, e: Endian) -> Result<Variable, String> {
         return Ok((name_of(&name)?, Err(class_name(17).into())));
     }
     let dims_el = element(data, flags.next, e).map_err(place)?;
-    if dims_el.kind != MI_INT32 || dims_el.data.len() % 4 != 0 || dims_el.data.len() < 8 {
+    if dims_el.kind != MI_INT32 || !dims_el.data.len().is_multiple_of(4) || dims_el.data.len() < 8 {
         return Err(place("its dimensions are missing".into()));
     }
     let name_el = element(data, dims_el.next, e).map_err(place)?;
@@ -288,13 +291,17 @@ fn matrix(data: &[u8], at: usize, e: Endian) -> Result<Variable, String> {
             )),
         ));
     }
-    Ok((name, Ok(Mat::from_fn(rows, cols, |i, j| values[j * rows + i]))))
+    Ok((
+        name,
+        Ok(Mat::from_fn(rows, cols, |i, j| values[j * rows + i])),
+    ))
 }
 
 /// Inflates a miCOMPRESSED element: the tag of the element inside first,
 /// then exactly the bytes it declares.
 fn inflate(data: &[u8], at: usize, e: Endian) -> Result<Vec<u8>, String> {
-    let corrupt = |m: std::io::Error| format!("the compressed element at byte {at} is corrupt ({m})");
+    let corrupt =
+        |m: std::io::Error| format!("the compressed element at byte {at} is corrupt ({m})");
     let mut z = flate2::read::ZlibDecoder::new(data);
     let mut tag = [0u8; 8];
     z.read_exact(&mut tag).map_err(corrupt)?;
@@ -339,7 +346,10 @@ pub fn parse_mat(bytes: &[u8], path: &str) -> Result<Vec<Variable>, DataError> {
         ));
     }
     if bytes.len() < 128 {
-        return Err(err(path, "truncated: the file ends inside its 128-byte header"));
+        return Err(err(
+            path,
+            "truncated: the file ends inside its 128-byte header",
+        ));
     }
     let e = match &bytes[126..128] {
         b"IM" => Endian::Little,
@@ -442,8 +452,7 @@ pub fn write_mat(vars: &[(&str, MatRef<'_, f64>)], compress: bool) -> Vec<u8> {
         tagged(&mut element, MI_MATRIX, &content);
         if compress {
             use std::io::Write;
-            let mut z =
-                flate2::write::ZlibEncoder::new(Vec::new(), flate2::Compression::default());
+            let mut z = flate2::write::ZlibEncoder::new(Vec::new(), flate2::Compression::default());
             // Into memory: cannot fail.
             let packed = match z.write_all(&element) {
                 Ok(()) => z.finish().unwrap_or_default(),

@@ -83,7 +83,9 @@ pub enum DataError {
         name: String,
         message: String,
     },
-    #[error("`{arg}`: expected NAME=PATH, NAME=FILE.mat:VAR, or a JSON or MAT file of named matrices")]
+    #[error(
+        "`{arg}`: expected NAME=PATH, NAME=FILE.mat:VAR, or a JSON or MAT file of named matrices"
+    )]
     BadArgument { arg: String },
     #[error("data `{name}` is given twice ({first} and {second})")]
     Duplicate {
@@ -393,7 +395,8 @@ fn read(path: &Path) -> Result<String, DataError> {
 }
 
 fn has_ext(path: &Path, ext: &str) -> bool {
-    path.extension().is_some_and(|e| e.eq_ignore_ascii_case(ext))
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case(ext))
 }
 
 fn is_json(path: &Path) -> bool {
@@ -422,7 +425,9 @@ pub fn parse_mat_named(bytes: &[u8], path: &str) -> Result<BTreeMap<String, Mat<
         let m = m.map_err(|message| DataError::MatVariable {
             path: path.into(),
             name: name.clone(),
-            message: format!("{message}; bind the numeric variables one by one with NAME={path}:VAR"),
+            message: format!(
+                "{message}; bind the numeric variables one by one with NAME={path}:VAR"
+            ),
         })?;
         out.insert(name, m);
     }

@@ -94,7 +94,13 @@ fn read_as<T: npyz::Deserialize>(
     let mut out = Vec::with_capacity(data.len() / std::mem::size_of::<T>().max(1));
     for (k, v) in reader.enumerate() {
         let v = v.map_err(|e| (k, e.to_string()))?;
-        out.push(to_f64(v).ok_or((k, "an integer beyond 2^53 in magnitude, which a 64-bit float does not hold exactly".to_string()))?);
+        out.push(
+            to_f64(v).ok_or((
+                k,
+                "an integer beyond 2^53 in magnitude, which a 64-bit float does not hold exactly"
+                    .to_string(),
+            ))?,
+        );
     }
     Ok(out)
 }
@@ -115,7 +121,10 @@ pub fn parse_npy(bytes: &[u8], path: &str) -> Result<Mat<f64>, DataError> {
         ));
     }
     let Some(&[major, minor]) = bytes.get(6..8) else {
-        return Err(err(path, "truncated: the file ends inside the .npy preamble"));
+        return Err(err(
+            path,
+            "truncated: the file ends inside the .npy preamble",
+        ));
     };
     let (len_bytes, start) = match major {
         1 => (2, 10),
@@ -123,12 +132,17 @@ pub fn parse_npy(bytes: &[u8], path: &str) -> Result<Mat<f64>, DataError> {
         _ => {
             return Err(err(
                 path,
-                format!(".npy format version {major}.{minor} is not supported (1.0, 2.0 and 3.0 are)"),
+                format!(
+                    ".npy format version {major}.{minor} is not supported (1.0, 2.0 and 3.0 are)"
+                ),
             ))
         }
     };
     let Some(len) = bytes.get(8..8 + len_bytes) else {
-        return Err(err(path, "truncated: the file ends inside the .npy preamble"));
+        return Err(err(
+            path,
+            "truncated: the file ends inside the .npy preamble",
+        ));
     };
     let header_len = len
         .iter()
@@ -266,7 +280,18 @@ pub fn parse_npy(bytes: &[u8], path: &str) -> Result<Mat<f64>, DataError> {
     let data = &bytes[data_start..];
     let exact_i = |v: i64| (v.unsigned_abs() <= EXACT_INT).then_some(v as f64);
     let exact_u = |v: u64| (v <= EXACT_INT).then_some(v as f64);
+    let little = ts.endianness() == npyz::Endianness::Little;
     let values = match (ts.type_char(), size) {
+        // The common case, decoded here directly (npyz reads one entry
+        // per call through io::Read, about as slow as parsing text).
+        (C::Float, 8) if little => Ok(data
+            .chunks_exact(8)
+            .map(|c| f64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]))
+            .collect()),
+        (C::Float, 4) if little => Ok(data
+            .chunks_exact(4)
+            .map(|c| f64::from(f32::from_le_bytes([c[0], c[1], c[2], c[3]])))
+            .collect()),
         (C::Float, 8) => read_as::<f64>(header, data, Some),
         (C::Float, 4) => read_as::<f32>(header, data, |v| Some(f64::from(v))),
         (C::Int, 1) => read_as::<i8>(header, data, |v| Some(f64::from(v))),
