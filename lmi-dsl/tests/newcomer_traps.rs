@@ -336,3 +336,33 @@ fn a_strict_constraint_at_its_margin_is_warned_about() {
     assert_eq!(code, 0, "{out}{err}");
     assert!(!err.contains("warning"), "{err}");
 }
+
+#[test]
+fn a_trailing_comment_is_not_part_of_the_constraint_text() {
+    let p = write(
+        "comment_label.lmi",
+        b"dim n = 2\nvar P : sym(n)\nsubject to\n  pos: P >= I  # the label's note\nminimize trace(P)\n",
+    );
+    let (code, out, err) = lmi(&["solve", s(&p)]);
+    assert_eq!(code, 0, "{out}{err}");
+    let line = out
+        .lines()
+        .find(|l| l.contains("[ok] pos:"))
+        .unwrap_or_else(|| panic!("no check line for `pos`:\n{out}"));
+    assert!(!line.contains('#'), "comment in the check line: {line}");
+    assert!(line.contains("pos: P >= I"), "{line}");
+}
+
+#[test]
+fn an_uncertain_name_outside_its_for_all_is_named_as_such() {
+    let text = "dim n = 2\ndim q = 1\ndata E : n x q = [1; 0]\nvar P : sym(n)\n\
+                uncertain R = E * D where D * D' <= 1\nsubject to\n  c1: P + R * R' >= I\n\
+                minimize trace(P)\n";
+    let e = spec_error(text);
+    assert!(
+        e.contains("`R` is uncertain: this constraint uses it without `for all R`"),
+        "{e}"
+    );
+    assert!(e.contains("t.lmi:7:3"), "{e}");
+    assert!(!e.contains("unknown name"), "{e}");
+}

@@ -357,14 +357,16 @@ impl Elaborator<'_> {
         self.out.free_names()
     }
 
+    /// The source text of a span without its `#` comments (a span can end
+    /// with the trivia that follows its last token, a trailing comment
+    /// included; the language has no `#` inside an expression).
     fn text(&self, span: Span) -> String {
-        self.out
-            .file
-            .text
-            .get(span.range())
-            .unwrap_or("")
-            .trim()
-            .to_string()
+        let src = self.out.file.text.get(span.range()).unwrap_or("");
+        let lines: Vec<&str> = src
+            .lines()
+            .map(|l| l.split('#').next().unwrap_or("").trim_end())
+            .collect();
+        lines.join("\n").trim().to_string()
     }
 
     /// Registers a name, reporting a clash with an earlier declaration.

@@ -59,6 +59,7 @@ impl Default for PassSettings {
 
 /// All passes in order.
 pub fn run_all(spec: &Spec, settings: &PassSettings) -> Result<Spec, Vec<Diagnostic>> {
+    uncertain_in_scope(spec)?;
     let spec = atoms::run(spec)?;
     let spec = polytope::run(&spec)?;
     let spec = structured::run(&spec)?;
@@ -68,6 +69,48 @@ pub fn run_all(spec: &Spec, settings: &PassSettings) -> Result<Spec, Vec<Diagnos
         return Err(vec![d]);
     }
     Ok(margin::run(&spec, settings))
+}
+
+/// An uncertain name is in scope only in a constraint with it in its
+/// `for all`: any other use is reported here, by name, before the robust
+/// passes rewrite it into something the elaboration would call undeclared.
+fn uncertain_in_scope(spec: &Spec) -> Result<(), Vec<Diagnostic>> {
+    let uncertain: Vec<String> = spec
+        .items
+        .iter()
+        .filter_map(|i| match i {
+            Item::Uncertain(u) => Some(u.name.name.clone()),
+            _ => None,
+        })
+        .collect();
+    let mut errors = Vec::new();
+    for item in &spec.items {
+        let Item::SubjectTo(s) = item else { continue };
+        for c in &s.constraints {
+            for name in &uncertain {
+                let one = std::collections::BTreeSet::from([name.clone()]);
+                let used = algebra::mentions(&c.relation.lhs, &one)
+                    || algebra::mentions(&c.relation.rhs, &one);
+                if used && !c.for_all.iter().any(|id| &id.name == name) {
+                    errors.push(
+                        Diagnostic::new(
+                            format!("`{name}` is uncertain: this constraint uses it without `for all {name}`"),
+                            c.span,
+                            format!("add `for all {name}` at the end of the constraint"),
+                        )
+                        .with_note(format!(
+                            "an uncertain matrix stands for every value in its set, so a constraint that uses `{name}` must hold for all of them"
+                        )),
+                    );
+                }
+            }
+        }
+    }
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(errors)
+    }
 }
 
 /// `lhs <= rhs` (or `<`) as `E <= 0` with `E` given by its signed terms
