@@ -44,7 +44,10 @@ pub const EXIT_CODES_HELP: &str = "Exit codes:
   3  infeasible: the design found no K
   4  not certified: a K that is conditional, falsified or failed its check
      (the levels: der design --help)
-  5  a run that diverged, or a solve, simulation or report that failed";
+  5  a run that diverged, or a solve, simulation or report that failed
+
+User guide: the book in docs/ (`mdbook build docs`), chapter \"The DER application\"
+(certificate levels, configuration reference, studies, the report).";
 
 /// Grid-connected DER: equilibria, data experiments and simulations.
 #[derive(Debug, Parser)]

@@ -22,7 +22,7 @@ use lmi_dsl::{errln, out, outln};
     name = "lmi",
     version,
     about = "Linear matrix inequalities: compile to Clarabel, solve, check, verify",
-    long_about = "Linear matrix inequalities: compile to Clarabel, solve, check the answer, and verify it with rigorous floating-point bounds (VSDP's methods). Verification is on by default; `--verify check` (solve, sdpa, sdpa-table) skips its perturbed re-solves, `--verify none` skips it altogether (nothing is then reported verified).",
+    long_about = "Linear matrix inequalities: compile to Clarabel, solve, check the answer, and verify it with rigorous floating-point bounds (VSDP's methods). Verification is on by default; `--verify check` (solve, sdpa, sdpa-table) skips its perturbed re-solves, `--verify none` skips it altogether (nothing is then reported verified). The user guide is the book in docs/ (`mdbook build docs`, then open docs/book/index.html): the language reference, how the passes work, a cookbook of worked specs.",
     after_help = report::EXIT_CODES_HELP
 )]
 struct Cli {
