@@ -275,15 +275,77 @@ pub fn run_expand(path: &Path, eps: f64) -> i32 {
     }
 }
 
-/// `lmi solve FILE --data ... [--param ...] [--json]`.
+/// What `lmi solve` writes besides its exit code.
+#[derive(Clone, Debug, Default)]
+pub struct Outputs {
+    /// `--json`: one JSON object on stdout instead of the summary.
+    pub json: bool,
+    /// `--html OUT`: the result as a self-contained page ([`crate::html`]).
+    pub html: Option<std::path::PathBuf>,
+}
+
+/// `--html OUT` must not be an input (the spec or a data file).
+fn html_target_is_input(path: &Path, inputs: &Inputs, out: &Outputs) -> bool {
+    let Some(h) = &out.html else { return false };
+    let mut read: Vec<&Path> = vec![path];
+    for d in &inputs.data {
+        read.push(Path::new(d.split_once('=').map_or(d.as_str(), |(_, p)| p)));
+    }
+    match read.iter().find(|r| same_file(r, h)) {
+        Some(r) => {
+            errln!(
+                "error: --html {}: that is an input ({}); choose another output file",
+                h.display(),
+                r.display()
+            );
+            true
+        }
+        None => false,
+    }
+}
+
+/// Writes the `--html` page of a report; false (the error printed) when the
+/// file cannot be written.
+fn write_html(
+    spec: &SourceFile,
+    inputs: &Inputs,
+    out: &Outputs,
+    json: &serde_json::Value,
+    summary: &str,
+) -> bool {
+    let Some(h) = &out.html else { return true };
+    let mut args: Vec<String> = inputs.data.iter().map(|d| format!("--data {d}")).collect();
+    args.extend(inputs.params.iter().map(|p| format!("--param {p}")));
+    let page = crate::html::solve_page(&spec.name, &spec.text, &args, json, summary);
+    match std::fs::write(h, page) {
+        Ok(()) => {
+            // stdout carries only the JSON object under --json.
+            if out.json {
+                errln!("wrote {}", h.display());
+            } else {
+                outln!("wrote {}", h.display());
+            }
+            true
+        }
+        Err(e) => {
+            errln!("error: cannot write {}: {e}", h.display());
+            false
+        }
+    }
+}
+
+/// `lmi solve FILE --data ... [--param ...] [--json] [--html OUT]`.
 pub fn run_solve(
     path: &Path,
     inputs: &Inputs,
-    json: bool,
+    outputs: &Outputs,
     settings: &SolverSettings,
     tol: &CheckTolerances,
     retry: bool,
 ) -> i32 {
+    if html_target_is_input(path, inputs, outputs) {
+        return EXIT_BAD_INPUT;
+    }
     let f = match front(path, inputs.eps) {
         Ok(f) => f,
         Err(c) => return c,
@@ -293,7 +355,7 @@ pub fn run_solve(
         Err(c) => return c,
     };
     if f.elaborated.bisection.is_some() {
-        return run_bisection(f, b, inputs, json, settings, tol, retry);
+        return run_bisection(f, b, inputs, outputs, settings, tol, retry);
     }
     // A bound uncertainty (`--data R=...`) is for the check only.
     let (data, uncertain) = crate::bound_check::split_uncertain(&f, std::mem::take(&mut b.data));
@@ -324,16 +386,23 @@ pub fn run_solve(
         return EXIT_BAD_INPUT;
     }
     let extra = [("parse", f.seconds), ("bind", bind_seconds)];
-    if json {
-        outln!("{}", report::to_json(&source, &out, &extra));
-    } else {
-        out!("{}", report::summary(&source, &out, &extra));
-        for r in &reductions {
-            outln!("reduction: {}", r.describe());
-        }
+    let mut summary = report::summary(&source, &out, &extra);
+    for r in &reductions {
+        summary.push_str(&format!("reduction: {}\n", r.describe()));
+    }
+    let json =
+        (outputs.json || outputs.html.is_some()).then(|| report::to_json(&source, &out, &extra));
+    match &json {
+        Some(j) if outputs.json => outln!("{j}"),
+        _ => out!("{summary}"),
     }
     for w in crate::program::solution_warnings(&source, &out) {
         errln!("{w}");
+    }
+    if let Some(j) = &json {
+        if !write_html(&f.file, inputs, outputs, j, &summary) {
+            return EXIT_BAD_INPUT;
+        }
     }
     report::exit_code(&out)
 }
@@ -463,11 +532,12 @@ fn run_bisection(
     f: crate::front::Front,
     b: Bindings,
     inputs: &Inputs,
-    json: bool,
+    outputs: &Outputs,
     settings: &SolverSettings,
     tol: &CheckTolerances,
     retry: bool,
 ) -> i32 {
+    let spec = outputs.html.as_ref().map(|_| f.file.clone());
     let program = crate::program::Program::from_front(f);
     let options = crate::bisect::BisectOptions {
         solve: crate::program::SolveOptions {
@@ -481,10 +551,16 @@ fn run_bisection(
     };
     match crate::bisect::run(&program, b.data, b.params, &options) {
         Ok(r) => {
-            if json {
-                outln!("{}", r.to_json());
+            let (json, summary) = (r.to_json(), r.summary());
+            if outputs.json {
+                outln!("{json}");
             } else {
-                out!("{}", r.summary());
+                out!("{summary}");
+            }
+            if let Some(spec) = &spec {
+                if !write_html(spec, inputs, outputs, &json, &summary) {
+                    return EXIT_BAD_INPUT;
+                }
             }
             r.exit_code
         }

@@ -67,6 +67,9 @@ pub mod pipeline;
 
 pub mod report;
 
+/// Self-contained HTML pages (`lmi solve --html`, der's `report.html`).
+pub mod html;
+
 // SDPA files and the SDPLIB table.
 pub mod sdpa;
 

@@ -22,6 +22,7 @@ const LAYERS: &[&str] = &[
     "verify",
     "pipeline",
     "report",
+    "html",
     "sdpa",
     "cbf",
     "sdplib",

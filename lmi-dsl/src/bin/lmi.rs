@@ -50,6 +50,11 @@ enum Command {
         /// Print one JSON object instead of the summary.
         #[arg(long)]
         json: bool,
+        /// Also write the result as one self-contained HTML page (status and
+        /// level, checks with margins, variables, outputs, attempts, timings,
+        /// the spec) to this file.
+        #[arg(long, value_name = "OUT")]
+        html: Option<PathBuf>,
         /// Solve the full program: no data reduction of a T x n variable
         /// seen only through data (see lmi_dsl::passes::reduce).
         #[arg(long)]
@@ -393,12 +398,17 @@ fn main() -> ExitCode {
             file,
             inputs,
             json,
+            html,
             no_reduce,
             solver,
         } => match (inputs.inputs(), solver.settings()) {
             (Ok(mut i), Ok((s, t))) => {
                 i.no_reduce = *no_reduce;
-                lmi_dsl::cli_frontend::run_solve(file, &i, *json, &s, &t, !solver.no_retry)
+                let out = lmi_dsl::cli_frontend::Outputs {
+                    json: *json,
+                    html: html.clone(),
+                };
+                lmi_dsl::cli_frontend::run_solve(file, &i, &out, &s, &t, !solver.no_retry)
             }
             (Err(e), _) | (_, Err(e)) => {
                 errln!("error: {e}");
