@@ -8,6 +8,9 @@
 mod cli_support;
 use cli_support::der;
 
+#[path = "../../tests/browser/support.rs"]
+mod browser;
+
 fn number_after(text: &str, key: &str) -> f64 {
     let at = text
         .find(key)
@@ -127,5 +130,98 @@ fn der_demo_certifies_on_the_defaults_and_writes_the_report() {
         let len = std::fs::metadata(dir.join(f)).map(|m| m.len()).unwrap_or(0);
         assert!(len > 100, "{f}: {len} bytes");
     }
+    report_html(&dir, &report);
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// report.html beside report.md: every figure of report.md inline as SVG,
+/// nothing fetched, the verdicts at the top (both designs certified, the
+/// paper's setting not, its K diverged), links to the sub-reports' pages;
+/// then, where Chromium is installed, the page in a real browser (the
+/// screenshot kept as target/browser/demo-report.png).
+fn report_html(dir: &std::path::Path, report_md: &str) {
+    let h = std::fs::read_to_string(dir.join("report.html")).expect("report.html");
+    let lower = h.to_ascii_lowercase();
+    for bad in [
+        "<script",
+        "<link",
+        "src=\"http",
+        "href=\"http",
+        "url(http",
+        "<img",
+    ] {
+        assert!(!lower.contains(bad), "`{bad}` in report.html");
+    }
+    let figures = report_md.matches("![").count();
+    assert!(figures >= 8, "{figures} figures in report.md");
+    assert_eq!(
+        h.matches("<svg").count(),
+        figures,
+        "one inline <svg> per figure"
+    );
+    assert_eq!(h.matches("<figure>").count(), figures);
+    let top = h
+        .split("<nav class=\"toc\"")
+        .next()
+        .expect("before the contents");
+    let badge = |tone: &str, word: &str| format!("<span class=\"badge {tone}\">{word}</span>");
+    let designs: Vec<&str> = top
+        .lines()
+        .filter(|l| l.contains("certificate of the design: "))
+        .collect();
+    assert_eq!(designs.len(), 2, "{top}");
+    for line in &designs {
+        assert!(line.contains(&badge("pass", "certified")), "{line}");
+    }
+    let paper = top
+        .lines()
+        .find(|l| l.contains("certificate in the paper"))
+        .expect("the paper's setting's verdict");
+    assert!(!paper.contains(&badge("pass", "certified")), "{paper}");
+    assert!(
+        paper.contains("badge fail") || paper.contains("badge caution"),
+        "{paper}"
+    );
+    let paper_k = top
+        .lines()
+        .find(|l| l.contains("K in the sampled loop"))
+        .expect("the paper's K's verdict");
+    assert!(paper_k.contains(&badge("fail", "diverged")), "{paper_k}");
+    // Every section in the contents; the sub-reports linked as HTML.
+    let sections = report_md.lines().filter(|l| l.starts_with("## ")).count();
+    let toc = h.split("<nav class=\"toc\"").nth(1).expect("contents");
+    let toc = toc.split("</nav>").next().expect("end of the contents");
+    assert_eq!(toc.matches("<li><a href=\"#s").count(), sections);
+    for sub in [
+        "validate_paper",
+        "validate_limited",
+        "compare",
+        "microgrid",
+        "adapt",
+    ] {
+        assert!(
+            h.contains(&format!("href=\"{sub}/report.html\"")),
+            "{sub} link"
+        );
+        let len = std::fs::metadata(dir.join(sub).join("report.html")).map_or(0, |m| m.len());
+        assert!(len > 1000, "{sub}/report.html: {len} bytes");
+    }
+    let png = browser::target_dir().join("browser/demo-report.png");
+    let Some(l) = browser::load(&dir.join("report.html"), &png) else {
+        return;
+    };
+    browser::assert_renders(&l, figures);
+    assert_eq!(l.svgs.len(), figures);
+    println!(
+        "browser: demo report.html, {} figures, page height {} px, screenshot {} x {} at {} \
+         ({} colours, {:.1} % not white), {} badges",
+        l.figures,
+        l.height,
+        l.pixels.width,
+        l.pixels.height,
+        l.screenshot.display(),
+        l.pixels.colours,
+        100.0 * l.pixels.non_white,
+        l.badges.len()
+    );
 }

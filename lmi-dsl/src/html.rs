@@ -52,6 +52,8 @@ pub fn escape(text: &str) -> String {
 /// markdown is shown as text, never passed through; a relative link to a
 /// sub-report's `report.md` points to its `report.html`.
 pub fn markdown(md: &str) -> String {
+    // The text of a rewritten link that repeats its target follows it.
+    let mut renamed: Option<(String, String)> = None;
     let parser = Parser::new_ext(md, Options::ENABLE_TABLES).map(|e| match e {
         Event::Html(h) | Event::InlineHtml(h) => Event::Text(h),
         Event::Start(Tag::Link {
@@ -59,12 +61,24 @@ pub fn markdown(md: &str) -> String {
             dest_url,
             title,
             id,
-        }) => Event::Start(Tag::Link {
-            link_type,
-            dest_url: html_twin(dest_url),
-            title,
-            id,
-        }),
+        }) => {
+            let twin = html_twin(dest_url.clone());
+            renamed = (twin != dest_url).then(|| (dest_url.to_string(), twin.to_string()));
+            Event::Start(Tag::Link {
+                link_type,
+                dest_url: twin,
+                title,
+                id,
+            })
+        }
+        Event::Text(t) => match &renamed {
+            Some((from, to)) if *from == *t => Event::Text(CowStr::from(to.clone())),
+            _ => Event::Text(t),
+        },
+        Event::End(end) => {
+            renamed = None;
+            Event::End(end)
+        }
         other => other,
     });
     let mut s = String::new();
@@ -314,6 +328,9 @@ impl Page {
             }
             h.push_str("</ul>\n</section>\n");
         }
+        if !self.intro.is_empty() {
+            let _ = write!(h, "<section class=\"intro\">\n{}</section>\n", self.intro);
+        }
         if !self.sections.is_empty() {
             h.push_str("<nav class=\"toc\" id=\"contents\">\n<h2>Contents</h2>\n<ol>\n");
             for s in &self.sections {
@@ -325,9 +342,6 @@ impl Page {
                 );
             }
             h.push_str("</ol>\n</nav>\n");
-        }
-        if !self.intro.is_empty() {
-            let _ = write!(h, "<section class=\"intro\">\n{}</section>\n", self.intro);
         }
         for (i, s) in self.sections.iter().enumerate() {
             let _ = write!(
@@ -860,7 +874,7 @@ mod tests {
     #[test]
     fn markdown_escapes_raw_html_and_points_to_html_twins() {
         let h = markdown(
-            "a <script>x</script> & **b** [r](sub/report.md) [w](https://x.org/report.md)",
+            "a <script>x</script> & **b** [r](sub/report.md) [sub/report.md](sub/report.md) [w](https://x.org/report.md)",
         );
         assert!(h.contains("&lt;script&gt;"), "{h}");
         assert!(!h.contains("<script"), "{h}");
@@ -868,7 +882,10 @@ mod tests {
             h.contains("&amp;") && h.contains("<strong>b</strong>"),
             "{h}"
         );
-        assert!(h.contains("href=\"sub/report.html\""), "{h}");
+        assert!(
+            h.contains("<a href=\"sub/report.html\">sub/report.html</a>"),
+            "{h}"
+        );
         assert!(h.contains("href=\"https://x.org/report.md\""), "{h}");
     }
 

@@ -153,7 +153,7 @@ def console_errors(events):
 
 def main():
     args = sys.argv[1:]
-    max_height = 16000
+    max_height = 32000
     if "--max-height" in args:
         i = args.index("--max-height")
         max_height = int(args[i + 1])

@@ -21,7 +21,7 @@ use crate::design::remainder::Verdict;
 use crate::design::{design, DesignOptions, DesignOutcome};
 use crate::params::{Config, DerivativeMethod, NoiseKind};
 use crate::report::format;
-use crate::report::{ReportWriter, Table};
+use crate::report::{ReportWriter, Table, Tone};
 use crate::sim::{PlantKind, SimStatus};
 use crate::studies::validation::{run_compare, run_validate, scenarios, ValidateOptions};
 use crate::validate::{validate, ValidationScenario};
@@ -345,23 +345,36 @@ pub fn run_report(
         cfg.plant.l, cfg.plant.r, cfg.plant.vg, cfg.plant.omega_g, cfg.setpoint.i_d, cfg.setpoint.i_q,
         cfg.experiment.samples, cfg.experiment.h, cfg.simulation.controller_period
     ));
+    w.meta(
+        "data",
+        &format!(
+            "simulated experiment: T = {} samples at h = {} s, seed {}, stride {}",
+            cfg.experiment.samples, cfg.experiment.h, cfg.experiment.seed, cfg.experiment.stride
+        ),
+    );
+    w.meta(
+        "specs",
+        "specs/der_program20.lmi, specs/der_program20_limited.lmi",
+    );
     let mut text = String::new();
     let mut diverged = false;
     let mut first = None;
     let mut compare_k = None;
     let mut certificates = Vec::new();
-    for (label, dir, options, spec) in [
+    for (label, dir, options, spec, spec_text) in [
         (
             "the paper's program (20)",
             "validate_paper",
             &settings.design,
             "specs/der_program20.lmi",
+            crate::design::PROGRAM20,
         ),
         (
             "program (20) with decay rate and gain limit",
             "validate_limited",
             &settings.limited,
             "specs/der_program20_limited.lmi",
+            crate::design::PROGRAM20_LIMITED,
         ),
     ] {
         let cert = crate::studies::certificate::certify_data(cfg, &data, options, true)?;
@@ -372,6 +385,12 @@ pub fn run_report(
             options.program,
             cert.level
         ));
+        w.verdict(
+            &format!("certificate of the design: {label}"),
+            &cert.level.to_string(),
+            cert.level.tone(),
+        );
+        w.source(&format!("Spec {spec}"), spec_text);
         let summary = format!("{}{}", format::design(&o), cert.describe());
         w.code(&summary);
         text.push_str(&format!("== design: {label}\n{summary}"));
@@ -393,6 +412,16 @@ pub fn run_report(
                 "Closed-loop validation of this K (metrics, P/Q tracking, figures): [{dir}/report.md]({dir}/report.md).{}",
                 if v.diverged { " **A run diverged**: see the sub-report." } else { "" }
             ));
+            let (word, tone) = if v.diverged {
+                ("diverged", Tone::Fail)
+            } else {
+                ("completed", Tone::Pass)
+            };
+            w.verdict(
+                &format!("closed-loop validation of that K: {label}"),
+                word,
+                tone,
+            );
             w.code(&v.text);
             text.push_str(&v.text);
             if !v.diverged {
@@ -557,10 +586,16 @@ fn certificate_section(
     let (_, c) = certify_experiment(&paper, &settings.design, true)?;
     let mut summary = format!("{}{}", format::design(&c.outcome), c.describe());
     // Its K in the sampled closed loop (10 kHz controller), the step scenario.
+    let mut loop_verdict = None;
     let closed_loop = match c.outcome.k {
         Some(k) => {
             let sc = ValidationScenario::preset("step", 0.3).map_err(StudyError::Scenario)?;
             let r = validate(cfg, &k, &sc)?;
+            loop_verdict = Some(if r.diverged() {
+                ("diverged", Tone::Fail)
+            } else {
+                ("completed", Tone::Pass)
+            });
             format!("in the sampled closed loop (step scenario): {}", r.status)
         }
         None => "no K".to_string(),
@@ -571,6 +606,14 @@ fn certificate_section(
          program (20)): certificate **{}**; its K {closed_loop}.",
         c.level
     ));
+    w.verdict(
+        "certificate in the paper's setting (T = 50, h = 0.5 ms)",
+        &c.level.to_string(),
+        c.level.tone(),
+    );
+    if let Some((word, tone)) = loop_verdict {
+        w.verdict("the paper's-setting K in the sampled loop", word, tone);
+    }
     w.code(&summary);
     text.push_str(&format!("== the paper's setting\n{summary}"));
     Ok(text)
@@ -603,6 +646,11 @@ fn microgrid_section(w: &mut ReportWriter, cfg: &Config, out: &Path) -> Result<S
             ""
         }
     ));
+    let (word, tone) = match r.status {
+        crate::sim::SimStatus::Completed => ("completed", Tone::Pass),
+        _ => ("diverged", Tone::Fail),
+    };
+    w.verdict("microgrid run with the data-designed K", word, tone);
     w.paragraph(&study.gain_description());
     let t = tracking_table(r);
     w.table(&t);

@@ -10,7 +10,7 @@ use crate::equilibrium;
 use crate::params::Config;
 use crate::plant::LumpedModel;
 use crate::report::figures::{comparison_figure, currents_figure, pq_comparison_figure, pq_figure};
-use crate::report::{format, ReportWriter, Table};
+use crate::report::{format, ReportWriter, Table, Tone};
 use crate::sim::{Gain, IntegralGain, PlantKind, StateFeedback};
 use crate::validate::validate_controller;
 use crate::validate::{
@@ -239,6 +239,12 @@ pub fn write_validation(
             "Status: **{}**. Input saturation clipped {} of {} controller samples.",
             r.status, r.saturated_samples.0, r.saturated_samples.1
         ));
+        let (word, tone) = if r.diverged() {
+            ("diverged", Tone::Fail)
+        } else {
+            ("completed", Tone::Pass)
+        };
+        w.verdict(&format!("scenario {}", sc.name), word, tone);
         w.table(&metrics_table(&r));
         let name = format!("currents_{}", sc.name);
         w.figure(
