@@ -179,3 +179,32 @@ fn report_html_renders_in_a_browser() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The browser check sees what it must reject: a resource that fails to
+/// load, a console error, a figure rendered with no size, a blank page.
+#[test]
+fn browser_check_detects_errors_and_empty_figures() {
+    let dir = tmp("broken");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let page = dir.join("broken.html");
+    std::fs::write(
+        &page,
+        "<!DOCTYPE html><html><head><title>broken</title></head><body>\
+         <img src=\"missing.png\"><svg width=\"0\" height=\"0\"></svg></body></html>",
+    )
+    .expect("write");
+    let png = dir.join("broken.png");
+    let Some(l) = browser::load(&page, &png) else {
+        return;
+    };
+    assert!(
+        l.console_errors.iter().any(|e| e.contains("missing.png")),
+        "{:?}",
+        l.console_errors
+    );
+    assert_eq!(l.svgs, vec![(0.0, 0.0)]);
+    assert!(l.pixels.non_white < 0.01, "{:?}", l.pixels);
+    let r = std::panic::catch_unwind(|| browser::assert_renders(&l, 1));
+    assert!(r.is_err(), "assert_renders accepted a broken page");
+    let _ = std::fs::remove_dir_all(&dir);
+}
