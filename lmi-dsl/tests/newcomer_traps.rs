@@ -360,7 +360,7 @@ fn an_uncertain_name_outside_its_for_all_is_named_as_such() {
                 minimize trace(P)\n";
     let e = spec_error(text);
     assert!(
-        e.contains("`R` is uncertain: this constraint uses it without `for all R`"),
+        e.contains("`R` is uncertain but the constraint does not say `for all R`"),
         "{e}"
     );
     assert!(e.contains("t.lmi:7:3"), "{e}");

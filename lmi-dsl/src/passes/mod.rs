@@ -94,12 +94,12 @@ fn uncertain_in_scope(spec: &Spec) -> Result<(), Vec<Diagnostic>> {
                 if used && !c.for_all.iter().any(|id| &id.name == name) {
                     errors.push(
                         Diagnostic::new(
-                            format!("`{name}` is uncertain: this constraint uses it without `for all {name}`"),
+                            format!("`{name}` is uncertain but the constraint does not say `for all {name}`"),
                             c.span,
-                            format!("add `for all {name}` at the end of the constraint"),
+                            "uses an uncertain matrix",
                         )
                         .with_note(format!(
-                            "an uncertain matrix stands for every value in its set, so a constraint that uses `{name}` must hold for all of them"
+                            "append `for all {name}` (the constraint must hold for every value in its set)"
                         )),
                     );
                 }

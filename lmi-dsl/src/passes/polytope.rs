@@ -19,11 +19,10 @@
 //! `A * ... * A`, `inv` or a division of an expression with `A`) is an
 //! error: its vertices prove nothing about the inside.
 
-use super::algebra::mentions;
 use super::map_constraints;
 use crate::diagnostics::Diagnostic;
 use crate::syntax::ast::{BinOp, Constraint, Expr, ExprKind, Item, Spec};
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::BTreeMap;
 
 /// Most constraints one robust constraint may expand into.
 pub const MAX_VERTEX_CONSTRAINTS: usize = 10_000;
@@ -60,15 +59,13 @@ pub fn run(spec: &Spec) -> Result<Spec, Vec<Diagnostic>> {
     if hulls.is_empty() {
         return Ok(spec.clone());
     }
-    let names: BTreeSet<String> = hulls.keys().cloned().collect();
     let spec = Spec { items };
-    map_constraints(&spec, |c| expand(c, &hulls, &names))
+    map_constraints(&spec, |c| expand(c, &hulls))
 }
 
 fn expand(
     c: &Constraint,
     hulls: &BTreeMap<String, Vec<Expr>>,
-    names: &BTreeSet<String>,
 ) -> Result<Vec<Constraint>, Diagnostic> {
     let quantified: Vec<&str> = c
         .for_all
@@ -76,30 +73,8 @@ fn expand(
         .map(|i| i.name.as_str())
         .filter(|n| hulls.contains_key(*n))
         .collect();
-    // A polytopic name used without its `for all`.
-    let unquantified: BTreeSet<String> = names
-        .iter()
-        .filter(|n| !quantified.contains(&n.as_str()))
-        .cloned()
-        .collect();
-    if mentions(&c.relation.lhs, &unquantified) || mentions(&c.relation.rhs, &unquantified) {
-        let n = unquantified
-            .iter()
-            .find(|n| {
-                let one: BTreeSet<String> = [(*n).clone()].into();
-                mentions(&c.relation.lhs, &one) || mentions(&c.relation.rhs, &one)
-            })
-            .cloned()
-            .unwrap_or_default();
-        return Err(Diagnostic::new(
-            format!("`{n}` is uncertain but the constraint does not say `for all {n}`"),
-            c.span,
-            "uses an uncertain matrix",
-        )
-        .with_note(format!(
-            "append `for all {n}` (the constraint must hold on the whole polytope)"
-        )));
-    }
+    // A polytopic name used without its `for all` is reported before the
+    // passes (`super::uncertain_in_scope`).
     if quantified.is_empty() {
         return Ok(vec![c.clone()]);
     }
