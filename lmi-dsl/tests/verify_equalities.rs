@@ -99,8 +99,18 @@ proptest! {
         let pr = line_problem(a, b, c, p, q, false);
         let proof = verify_point(&pr, &x);
         prop_assert!(proof.feasible, "{:?}", proof.constraints);
-        let n = proof.nearby.as_ref().expect("the equality needs a nearby point");
-        prop_assert!(n.max_shift < 1e-3 * (1.0 + x[0].abs() + x[1].abs()));
+        // The rounded point can meet the equality exactly (a = 0.072265625,
+        // b = 0.037109375, p = 125.251953125, q = 176.5400390625,
+        // s = 0.397304787828452 does): then it is verified as it stands.
+        // Otherwise it is verified at a nearby exact point.
+        let exact = rational_residual_is_zero(a, x[0], b, x[1], c);
+        match proof.nearby.as_ref() {
+            Some(n) => {
+                prop_assert!(!exact, "a nearby point for an exact point");
+                prop_assert!(n.max_shift < 1e-3 * (1.0 + x[0].abs() + x[1].abs()));
+            }
+            None => prop_assert!(exact, "no nearby point for a point that misses the equality"),
+        }
     }
 }
 
@@ -180,4 +190,59 @@ fn program_20_is_verified_through_its_equality() {
             .iter()
             .any(|c| c.kind == ConstraintKind::Eq.label() && c.at_nearby_point));
     }
+}
+
+/// Whether `a x + b y - c` is exactly zero for these binary64 numbers: each
+/// product is split exactly into a sum of two binary64 numbers (Dekker's
+/// two-product by fused multiply-add), and the five terms are summed without
+/// rounding error by repeated two-sums until they are zero or settle.
+fn rational_residual_is_zero(a: f64, x: f64, b: f64, y: f64, c: f64) -> bool {
+    let two_prod = |u: f64, v: f64| {
+        let p = u * v;
+        (p, u.mul_add(v, -p))
+    };
+    let (p1, e1) = two_prod(a, x);
+    let (p2, e2) = two_prod(b, y);
+    let mut t = vec![p1, e1, p2, e2, -c];
+    // Exact renormalisation: two-sum passes keep the exact sum of `t`.
+    for _ in 0..10 {
+        let mut out = Vec::new();
+        let mut acc = 0.0f64;
+        for &v in &t {
+            let s = acc + v;
+            let bb = s - acc;
+            let err = (acc - (s - bb)) + (v - bb);
+            if err != 0.0 {
+                out.push(err);
+            }
+            acc = s;
+        }
+        out.push(acc);
+        out.retain(|v| *v != 0.0);
+        if out.len() <= 1 {
+            return out.is_empty();
+        }
+        t = out;
+    }
+    false
+}
+
+/// The case the property found: the rounded point meets the equality
+/// exactly, and is verified as it stands (no nearby point).
+#[test]
+fn a_point_on_the_equality_is_verified_without_a_nearby_point() {
+    let (a, b, p, q, s) = (
+        0.072265625,
+        0.037109375,
+        125.251953125,
+        176.5400390625,
+        0.397304787828452,
+    );
+    let c = a * p + b * q + s;
+    let x = [p + s / (2.0 * a) * 1.0000001, q + s / (2.0 * b) * 0.9999999];
+    assert!(rational_residual_is_zero(a, x[0], b, x[1], c));
+    assert!(!rational_residual_is_zero(a, x[0], b, x[1], c + 1e-12));
+    let proof = verify_point(&line_problem(a, b, c, p, q, false), &x);
+    assert!(proof.feasible, "{:?}", proof.constraints);
+    assert!(proof.nearby.is_none());
 }
