@@ -14,18 +14,7 @@ use der_app::params::{Config, Integrator};
 use der_app::plant::switched::ConverterKind;
 use der_app::sim::switched::simulate_stiff_grid;
 use der_app::sim::{SimStatus, StateFeedback};
-use switched_support::pole_placement;
-
-fn controller(cfg: &Config) -> StateFeedback {
-    let mp = &cfg.microgrid;
-    let eq = equilibrium::from_power(&cfg.plant, mp.p0, mp.q0).expect("equilibrium");
-    let (k, _) = pole_placement(&cfg.plant, &eq, [-300.0, -800.0, -1500.0], [1.0, 1.0]);
-    StateFeedback {
-        nominal: cfg.plant,
-        target: eq,
-        gain: Some(k),
-    }
-}
+use switched_support::{microgrid_controller as controller, pole_placement};
 
 fn short(integrator: Integrator, max_step: f64) -> Config {
     let mut cfg = Config::default();

@@ -8,24 +8,12 @@
 mod switched_support;
 
 use der_app::control::pq::{PqController, PqSettings, PqStep};
-use der_app::equilibrium;
 use der_app::microgrid::params::PowerStep;
 use der_app::microgrid::{self, References};
 use der_app::params::Config;
 use der_app::plant::switched::ConverterKind;
 use der_app::sim::{SimStatus, StateFeedback};
-use switched_support::pole_placement;
-
-fn controller(cfg: &Config) -> StateFeedback {
-    let mp = &cfg.microgrid;
-    let eq = equilibrium::from_power(&cfg.plant, mp.p0, mp.q0).expect("equilibrium");
-    let (k, _) = pole_placement(&cfg.plant, &eq, [-300.0, -800.0, -1500.0], [1.0, 1.0]);
-    StateFeedback {
-        nominal: cfg.plant,
-        target: eq,
-        gain: Some(k),
-    }
-}
+use switched_support::microgrid_controller as controller;
 
 /// The paper's timeline compressed: P 3 -> 3.6 kW at 0.15 s, Q 2 -> 1.6 kVAR
 /// at 0.3 s, 0.45 s in all.

@@ -254,23 +254,6 @@ fn map_and_header_errors_name_the_column() {
     );
 }
 
-fn npy_bytes(rows: usize, cols: usize, at: impl Fn(usize, usize) -> f64) -> Vec<u8> {
-    let mut h = format!("{{'descr': '<f8', 'fortran_order': False, 'shape': ({rows}, {cols}), }}");
-    while !(10 + h.len() + 1).is_multiple_of(64) {
-        h.push(' ');
-    }
-    h.push('\n');
-    let mut out = b"\x93NUMPY\x01\x00".to_vec();
-    out.extend_from_slice(&(h.len() as u16).to_le_bytes());
-    out.extend_from_slice(h.as_bytes());
-    for i in 0..rows {
-        for j in 0..cols {
-            out.extend_from_slice(&at(i, j).to_le_bytes());
-        }
-    }
-    out
-}
-
 #[test]
 fn npy_and_mat_trajectories_read_through_the_map() {
     let d = collected();
@@ -292,7 +275,11 @@ fn npy_and_mat_trajectories_read_through_the_map() {
         ][j]
     };
     let p = tmp("traj.npy");
-    std::fs::write(&p, npy_bytes(n, 9, col)).expect("write");
+    std::fs::write(
+        &p,
+        lmi_dsl::data::npy::write_npy(faer::Mat::from_fn(n, 9, col).as_ref()),
+    )
+    .expect("write");
     let m = map(&["t=0,delta=1,i_od=2:1e-3,i_oq=3,v_s=4,omega_s=5,di_od=6,di_oq=7,ddelta=8"]);
     let got = read_mapped(&p, &m, eq).expect(".npy reads");
     assert_same(&got.data, &d);

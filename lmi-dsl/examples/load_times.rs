@@ -18,29 +18,6 @@ use lmi_dsl::data::{load_data_args, mat};
 use std::io::Write;
 use std::time::{Duration, Instant};
 
-fn npy_bytes(m: &Mat<f64>) -> Vec<u8> {
-    // As numpy.save writes a C-order float64 array.
-    let mut h = format!(
-        "{{'descr': '<f8', 'fortran_order': False, 'shape': ({}, {}), }}",
-        m.nrows(),
-        m.ncols()
-    );
-    while !(10 + h.len() + 1).is_multiple_of(64) {
-        h.push(' ');
-    }
-    h.push('\n');
-    let mut out = b"\x93NUMPY\x01\x00".to_vec();
-    out.extend_from_slice(&(h.len() as u16).to_le_bytes());
-    out.extend_from_slice(h.as_bytes());
-    out.reserve(8 * m.nrows() * m.ncols());
-    for i in 0..m.nrows() {
-        for j in 0..m.ncols() {
-            out.extend_from_slice(&m[(i, j)].to_le_bytes());
-        }
-    }
-    out
-}
-
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let t: usize = match std::env::args().nth(1) {
         Some(a) => a.parse()?,
@@ -61,7 +38,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             writeln!(f, "{}", row.join(","))?;
         }
     }
-    std::fs::write(dir.join("X.npy"), npy_bytes(&m))?;
+    std::fs::write(dir.join("X.npy"), lmi_dsl::data::npy::write_npy(m.as_ref()))?;
     std::fs::write(
         dir.join("X.mat"),
         mat::write_mat(&[("X", m.as_ref())], false),

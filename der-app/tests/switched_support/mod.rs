@@ -87,3 +87,16 @@ pub fn pole_placement(
 pub fn char_poly(m: &M3, s: f64) -> f64 {
     det(&shift(m, s))
 }
+
+/// The DER's state feedback for the microgrid tests: poles -300, -800, -1500
+/// at the equilibrium of the microgrid's initial P, Q references.
+pub fn microgrid_controller(cfg: &der_app::params::Config) -> der_app::sim::StateFeedback {
+    let mp = &cfg.microgrid;
+    let eq = der_app::equilibrium::from_power(&cfg.plant, mp.p0, mp.q0).expect("equilibrium");
+    let (k, _) = pole_placement(&cfg.plant, &eq, [-300.0, -800.0, -1500.0], [1.0, 1.0]);
+    der_app::sim::StateFeedback {
+        nominal: cfg.plant,
+        target: eq,
+        gain: Some(k),
+    }
+}

@@ -15,7 +15,7 @@
 //! of the shape against the bytes that follow the header.
 
 use super::DataError;
-use faer::Mat;
+use faer::{Mat, MatRef};
 
 /// The longest header read (NumPy's own reader refuses more than 10000 bytes
 /// by default).
@@ -352,4 +352,30 @@ pub fn parse_npy(bytes: &[u8], path: &str) -> Result<Mat<f64>, DataError> {
     } else {
         Mat::from_fn(rows, cols, |i, j| values[i * cols + j])
     })
+}
+
+/// A NumPy `.npy` file (format 1.0) of `m` as a C-order little-endian
+/// float64 array: what `numpy.save` writes for it. For tests, fixtures and
+/// the load-time measurement (as [`super::mat::write_mat`]).
+pub fn write_npy(m: MatRef<'_, f64>) -> Vec<u8> {
+    let mut h = format!(
+        "{{'descr': '<f8', 'fortran_order': False, 'shape': ({}, {}), }}",
+        m.nrows(),
+        m.ncols()
+    );
+    // The header is padded so that the data start on a 64-byte boundary.
+    while !(10 + h.len() + 1).is_multiple_of(64) {
+        h.push(' ');
+    }
+    h.push('\n');
+    let mut out = b"\x93NUMPY\x01\x00".to_vec();
+    out.extend_from_slice(&(h.len() as u16).to_le_bytes());
+    out.extend_from_slice(h.as_bytes());
+    out.reserve(8 * m.nrows() * m.ncols());
+    for i in 0..m.nrows() {
+        for j in 0..m.ncols() {
+            out.extend_from_slice(&m[(i, j)].to_le_bytes());
+        }
+    }
+    out
 }
